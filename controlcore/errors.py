@@ -1,0 +1,41 @@
+"""The exception tree of taskbench: every library error derives from :class:`TaskbenchError`."""
+
+from __future__ import annotations
+
+
+class TaskbenchError(Exception):
+    """Root of all errors raised by taskbench on purpose."""
+
+
+class ConfigurationError(TaskbenchError):
+    """A profile, a cell description or a setting is invalid."""
+
+
+class UnknownNameError(ConfigurationError, KeyError):
+    """A name (robot, frame, joint ...) does not exist; the message lists the known ones."""
+
+    def __init__(self, kind: str, name: str, known: list[str] | tuple[str, ...]) -> None:
+        self.kind = kind
+        self.name = name
+        self.known = tuple(known)
+        super().__init__(f"unknown {kind} {name!r}; known: {', '.join(self.known)}")
+
+    def __str__(self) -> str:  # KeyError would quote the message otherwise
+        return str(self.args[0])
+
+
+class RobotDescriptionError(ConfigurationError):
+    """A URDF could not be found or processed."""
+
+
+class ProgramError(TaskbenchError):
+    """A program is invalid for the attached robot or cell (raised before anything moves)."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{field}: {reason}")
+
+
+class RuntimeStateError(TaskbenchError):
+    """A command does not fit the runtime's current state (e.g. a run is already active)."""

@@ -1,0 +1,231 @@
+"""The runtime: owns the cell, the kinematics, the solver and the active run; one ``step()`` is
+one control tick.
+
+It has no thread of its own. Callers from other threads use :meth:`submit` and :meth:`stop`,
+which only enqueue commands; the tick applies them at its start. Unpaced callers (tests,
+benchmarks, batch runs) call :meth:`step` in a loop; the server paces it to wall clock.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import queue
+import threading
+import time
+import uuid
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from controlcore.errors import UnknownNameError
+from controlcore.itasc.limits import scale_to_box
+from controlcore.itasc.solver import PrioritizedSolver, SolveReport
+from controlcore.robots.description import load_description
+from controlcore.robots.kinematics import TCP_FRAME, RobotKinematics, quat_wxyz
+from controlcore.robots.profile import RobotProfile, load_profile
+from controlcore.runtime.run import RunRecord, RunStatus
+from controlcore.runtime.telemetry import Sample, TelemetryRing
+from controlcore.sim.cell import Measurement, SimCell
+from controlcore.sim.scene import CellSpec
+from controlcore.skills.move_to import MoveToSkill
+from controlcore.skills.program import Program, check_program
+from controlcore.skills.skill import SkillStatus, TickContext
+
+
+@dataclass(frozen=True)
+class _Start:
+    run_id: str
+    program: Program
+
+
+@dataclass(frozen=True)
+class _Stop:
+    run_id: str
+    reason: str
+
+
+@dataclass
+class _Active:
+    record: RunRecord
+    skill: MoveToSkill
+    t0: float
+
+
+class Runtime:
+    def __init__(
+        self,
+        profile: RobotProfile | str,
+        cell: CellSpec | None = None,
+        telemetry_capacity: int = 8192,
+    ) -> None:
+        self.profile = load_profile(profile) if isinstance(profile, str) else profile
+        self.description = load_description(self.profile)
+        self.cell_spec = cell or CellSpec()
+        self.kinematics = RobotKinematics(self.description, self.profile)
+        self.cell = SimCell(self.profile, self.description, self.cell_spec)
+        self.solver = PrioritizedSolver(self.kinematics.nv)
+        self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
+        self.dt = self.profile.control_period
+        self._velocity_limits = np.asarray(self.profile.joint_velocity_limits, dtype=float)
+        self._commands: queue.SimpleQueue[_Start | _Stop] = queue.SimpleQueue()
+        self._lock = threading.Lock()  # guards _runs, held only to copy a record
+        self._runs: dict[str, RunRecord] = {}
+        self._pending: deque[_Start] = deque()
+        self._active: _Active | None = None
+        self._measurement: Measurement = self.cell.reset(np.asarray(self.profile.home, dtype=float))
+        self._seq = 0
+        self.last_report: SolveReport | None = None
+
+    # --- called from any thread -------------------------------------------------------------
+    def submit(self, program: Program) -> RunRecord:
+        """Validate ``program`` against this robot and cell and queue it; returns its record.
+
+        Raises ProgramError (naming the field) before anything is queued.
+        """
+        check_program(program, self.profile, self.cell_spec)
+        record = RunRecord(
+            uuid.uuid4().hex[:12], program.model_dump(mode="json"), self.profile.name
+        )
+        with self._lock:
+            self._runs[record.id] = record
+        self._commands.put(_Start(record.id, program))
+        return dataclasses.replace(record)
+
+    def stop(self, run_id: str, reason: str = "stopped by request") -> None:
+        with self._lock:
+            if run_id not in self._runs:
+                raise UnknownNameError("run", run_id, list(self._runs)[-20:])
+        self._commands.put(_Stop(run_id, reason))
+
+    def run(self, run_id: str) -> RunRecord:
+        with self._lock:
+            record = self._runs.get(run_id)
+            if record is None:
+                raise UnknownNameError("run", run_id, list(self._runs)[-20:])
+            return dataclasses.replace(record)
+
+    def runs(self) -> list[RunRecord]:
+        with self._lock:
+            return [dataclasses.replace(r) for r in self._runs.values()]
+
+    def fault(self, reason: str) -> None:
+        """Fail the active run with ``reason`` and command standstill (control thread only)."""
+        self._finish(RunStatus.FAILED, reason)
+
+    def active_target(self) -> pin.SE3 | None:
+        """Target pose of the active move, if any (a copy; safe from any thread)."""
+        active = self._active
+        constraint = active.skill.constraint if active is not None else None
+        return pin.SE3(constraint.target) if constraint is not None else None
+
+    @property
+    def active_run_id(self) -> str | None:
+        active = self._active
+        return active.record.id if active is not None else None
+
+    @property
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return self.cell.time
+
+    # --- the control tick (one thread only) ----------------------------------------------------
+    def step(self) -> None:
+        started = time.perf_counter()
+        self._apply_commands()
+        m = self._measurement
+        kin = self.kinematics
+        kin.update(m.q)
+        qd = self._run_tick(m)
+        limited = scale_to_box(qd, self._velocity_limits)
+        self._measurement = self.cell.step(limited.value)
+        tcp = kin.pose(TCP_FRAME)
+        quat = quat_wxyz(tcp.rotation)
+        self._seq += 1
+        self.telemetry.append(
+            Sample(
+                self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
+                self.cell.true_q(), limited.value, tcp.translation.copy(), quat, m.wrench,
+                limited.scale, self.cell.plate_deflection(),
+            )
+        )  # fmt: skip
+
+    def run_until_finished(self, run_id: str, max_time: float = 60.0) -> RunRecord:
+        """Step unpaced until the run ends or ``max_time`` simulated seconds have passed."""
+        end = self.time + max_time
+        while self.time < end:
+            self.step()
+            if self.run(run_id).status.final:
+                break
+        return self.run(run_id)
+
+    def _run_tick(self, m: Measurement) -> np.ndarray:
+        active = self._active
+        if active is None and self._pending:
+            active = self._begin(self._pending.popleft(), m)
+        if active is None:
+            return np.zeros(self.kinematics.nv)
+        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics)
+        result = active.skill.tick(ctx)
+        if result.status is not SkillStatus.RUNNING:
+            final = (
+                RunStatus.SUCCEEDED if result.status is SkillStatus.SUCCEEDED else RunStatus.FAILED
+            )
+            self._finish(final, result.reason)
+            return np.zeros(self.kinematics.nv)
+        solution = self.solver.solve(result.levels)
+        self.last_report = solution.report
+        if not math.isfinite(float(solution.qd @ solution.qd)):
+            self._finish(RunStatus.FAILED, "solver produced a non-finite joint velocity")
+            return np.zeros(self.kinematics.nv)
+        return solution.qd
+
+    def _begin(self, start: _Start, m: Measurement) -> _Active | None:
+        with self._lock:
+            record = self._runs[start.run_id]
+            if record.status is not RunStatus.QUEUED:
+                return None
+            record.status = RunStatus.RUNNING
+            record.started_at = m.t
+        skill = MoveToSkill(start.program)
+        skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
+        self._active = _Active(record, skill, m.t)
+        return self._active
+
+    def _finish(self, status: RunStatus, reason: str) -> None:
+        active = self._active
+        if active is None:
+            return
+        active.skill.exit()
+        err = active.skill.error
+        with self._lock:
+            record = active.record
+            record.status = status
+            record.reason = reason
+            record.ended_at = self._measurement.t
+            record.position_error = float(np.linalg.norm(err[:3]))
+            record.orientation_error = float(np.linalg.norm(err[3:]))
+        self._active = None
+
+    def _apply_commands(self) -> None:
+        while True:
+            try:
+                command = self._commands.get_nowait()
+            except queue.Empty:
+                return
+            if isinstance(command, _Start):
+                self._pending.append(command)
+            elif self._active is not None and self._active.record.id == command.run_id:
+                self._finish(RunStatus.STOPPED, command.reason)
+            else:
+                self._cancel_pending(command)
+
+    def _cancel_pending(self, command: _Stop) -> None:
+        self._pending = deque(s for s in self._pending if s.run_id != command.run_id)
+        with self._lock:
+            record = self._runs[command.run_id]
+            if record.status is RunStatus.QUEUED:
+                record.status = RunStatus.STOPPED
+                record.reason = command.reason

@@ -1,0 +1,107 @@
+"""Telemetry ring buffer: the control tick writes one sample per cycle, readers take copies.
+
+The lock is held only while one row is copied in or out, never across a physics step, so a
+slow reader cannot stall the loop.
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+Vector = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Sample:
+    seq: int  # tick counter since the runtime started
+    t: float  # simulated time [s]
+    tick_us: float  # compute time of the tick (without the wait of a paced loop) [us]
+    q: Vector  # measured joint positions (nq,) [rad]
+    qd: Vector  # measured joint velocities (nq,) [rad/s]
+    q_true: Vector  # simulator joint positions (nq,) [rad]
+    qd_cmd: Vector  # commanded joint velocities (nq,) [rad/s]
+    tcp_position: Vector  # (3,) [m], from the measured q
+    tcp_quat_wxyz: Vector  # (4,)
+    wrench: Vector  # (6,) sensor frame [N, N m]
+    limit_scale: float  # uniform joint velocity scaling of this tick, 1 = inactive
+    plate_deflection: float  # downward deflection of the plate from rest [m]
+
+
+def _dtype(nq: int) -> np.dtype:
+    return np.dtype(
+        [
+            ("seq", np.int64),
+            ("t", np.float64),
+            ("tick_us", np.float64),
+            ("q", np.float64, (nq,)),
+            ("qd", np.float64, (nq,)),
+            ("q_true", np.float64, (nq,)),
+            ("qd_cmd", np.float64, (nq,)),
+            ("tcp_position", np.float64, (3,)),
+            ("tcp_quat_wxyz", np.float64, (4,)),
+            ("wrench", np.float64, (6,)),
+            ("limit_scale", np.float64),
+            ("plate_deflection", np.float64),
+        ]
+    )
+
+
+class TelemetryRing:
+    def __init__(self, nq: int, capacity: int = 8192) -> None:
+        if capacity < 2:
+            raise ValueError(f"capacity must be >= 2, got {capacity}")
+        self.capacity = capacity
+        self._buf = np.zeros(capacity, dtype=_dtype(nq))
+        self._count = 0  # samples written in total
+        self._lock = threading.Lock()
+
+    def append(self, s: Sample) -> None:
+        row = (
+            s.seq, s.t, s.tick_us, s.q, s.qd, s.q_true, s.qd_cmd,
+            s.tcp_position, s.tcp_quat_wxyz, s.wrench, s.limit_scale, s.plate_deflection,
+        )  # fmt: skip
+        with self._lock:
+            self._buf[self._count % self.capacity] = row
+            self._count += 1
+
+    @property
+    def count(self) -> int:
+        return self._count
+
+    def latest(self) -> Sample | None:
+        with self._lock:
+            if self._count == 0:
+                return None
+            row = self._buf[(self._count - 1) % self.capacity].copy()
+        return _to_sample(row)
+
+    def since(self, count: int) -> tuple[np.ndarray, int]:
+        """Rows written after the first ``count`` samples (at most ``capacity``), oldest first,
+        as a structured array copy, and the new count to pass next time."""
+        with self._lock:
+            total = self._count
+            start = max(count, total - self.capacity)
+            idx = np.arange(start, total) % self.capacity
+            rows = self._buf[idx].copy()
+        return rows, total
+
+
+def _to_sample(row: np.void) -> Sample:
+    return Sample(
+        seq=int(row["seq"]),
+        t=float(row["t"]),
+        tick_us=float(row["tick_us"]),
+        q=np.array(row["q"]),
+        qd=np.array(row["qd"]),
+        q_true=np.array(row["q_true"]),
+        qd_cmd=np.array(row["qd_cmd"]),
+        tcp_position=np.array(row["tcp_position"]),
+        tcp_quat_wxyz=np.array(row["tcp_quat_wxyz"]),
+        wrench=np.array(row["wrench"]),
+        limit_scale=float(row["limit_scale"]),
+        plate_deflection=float(row["plate_deflection"]),
+    )

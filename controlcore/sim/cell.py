@@ -1,0 +1,163 @@
+"""The simulated robot cell: MuJoCo physics behind a robot-like control interface.
+
+One :meth:`SimCell.step` is one control cycle of the robot: the command enters the command
+delay line, the delayed command drives the joint servos for ``control_period / physics_dt``
+physics steps, the sensors are sampled and the sample enters the feedback delay line. What the
+controller gets back is the measurement ``feedback_delay_cycles`` old, as from a real robot.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+from controlcore.errors import ConfigurationError
+from controlcore.robots.description import RobotDescription
+from controlcore.robots.profile import RobotProfile
+from controlcore.sim.delay_line import DelayLine
+from controlcore.sim.model_builder import (
+    FORCE_SENSOR,
+    TCP_SITE,
+    TORQUE_SENSOR,
+    CellModel,
+    build_cell_model,
+)
+from controlcore.sim.scene import CellSpec
+
+Vector = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Measurement:
+    """What the robot reports in one cycle.
+
+    ``wrench`` is the wrench acting on the tool from below the sensor (contact, tool gravity,
+    tool inertia), in the sensor frame (= flange frame): [fx, fy, fz, mx, my, mz] [N, N m].
+    """
+
+    t: float  # sample time [s]
+    q: Vector  # shape (nq,) [rad]
+    qd: Vector  # shape (nq,) [rad/s]
+    wrench: Vector  # shape (6,)
+
+
+class SimCell:
+    def __init__(
+        self,
+        profile: RobotProfile,
+        description: RobotDescription,
+        cell: CellSpec | None = None,
+    ) -> None:
+        self.profile = profile
+        self.spec = cell or CellSpec()
+        self.cell_model: CellModel = build_cell_model(profile, description, self.spec)
+        self.model = self.cell_model.model
+        self.data = mujoco.MjData(self.model)
+        ratio = profile.control_period / self.spec.physics_dt
+        self.substeps = round(ratio)
+        if self.substeps < 1 or abs(ratio - self.substeps) > 1e-9:
+            raise ConfigurationError(
+                f"control period {profile.control_period} s is not a whole multiple of the "
+                f"physics step {self.spec.physics_dt} s"
+            )
+        self.nq = len(self.cell_model.joint_names)
+        self._qi = _as_slice(self.cell_model.qpos_index)
+        self._vi = _as_slice(self.cell_model.dof_index)
+        self._lower = self.model.jnt_range[
+            [self.model.joint(n).id for n in self.cell_model.joint_names], 0
+        ]
+        self._upper = self.model.jnt_range[
+            [self.model.joint(n).id for n in self.cell_model.joint_names], 1
+        ]
+        self._force_adr = int(self.model.sensor(FORCE_SENSOR).adr[0])
+        self._torque_adr = int(self.model.sensor(TORQUE_SENSOR).adr[0])
+        self._tcp_site = int(self.model.site(TCP_SITE).id)
+        self._rng = np.random.default_rng(self.spec.seed)
+        self._noise = np.array(
+            [profile.ft_sensor.noise_force] * 3 + [profile.ft_sensor.noise_torque] * 3
+        )
+        self._range = np.array(
+            [profile.ft_sensor.range_force] * 3 + [profile.ft_sensor.range_torque] * 3
+        )
+        self._zero = np.zeros(self.nq)
+        self._command: DelayLine[Vector] = DelayLine(profile.command_delay_cycles, self._zero)
+        self._feedback: DelayLine[Measurement] = DelayLine(
+            profile.feedback_delay_cycles,
+            Measurement(0.0, self._zero, self._zero, np.zeros(6)),
+        )
+        self._q_ref = np.zeros(self.nq)
+        self.reset(np.asarray(profile.home, dtype=float))
+
+    @property
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return float(self.data.time)
+
+    def reset(self, q: Vector) -> Measurement:
+        """Put the robot at rest at ``q`` (shape (nq,)) and empty the delay lines."""
+        if q.shape != (self.nq,):
+            raise ConfigurationError(f"reset q has shape {q.shape}, expected ({self.nq},)")
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[self._qi] = q
+        self._q_ref = q.copy()
+        if self.profile.interface == "velocity":
+            self.data.act[:] = q  # the servo's integrated reference
+        else:
+            self.data.ctrl[:] = q
+        mujoco.mj_forward(self.model, self.data)
+        self._command.fill(self._zero)
+        sample = self._sample()
+        self._feedback.fill(sample)
+        return sample
+
+    def step(self, qd_command: Vector) -> Measurement:
+        """Run one control cycle with the joint velocity command ``qd_command`` [rad/s]."""
+        applied = self._command.push(qd_command.copy())
+        if self.profile.interface == "velocity":
+            self.data.ctrl[:] = applied
+        else:  # position increments, extrapolated from the last commanded position
+            self._q_ref = np.clip(
+                self._q_ref + applied * self.profile.control_period, self._lower, self._upper
+            )
+            self.data.ctrl[:] = self._q_ref
+        mujoco.mj_step(self.model, self.data, nstep=self.substeps)
+        return self._feedback.push(self._sample())
+
+    def _sample(self) -> Measurement:
+        d = self.data
+        wrench = self._noise * self._rng.standard_normal(6)
+        # MuJoCo reports what the flange exerts on the tool; the sensor shows the opposite.
+        wrench[:3] -= d.sensordata[self._force_adr : self._force_adr + 3]
+        wrench[3:] -= d.sensordata[self._torque_adr : self._torque_adr + 3]
+        np.minimum(wrench, self._range, out=wrench)  # the sensor saturates at its range
+        np.maximum(wrench, -self._range, out=wrench)
+        return Measurement(float(d.time), d.qpos[self._qi].copy(), d.qvel[self._vi].copy(), wrench)
+
+    # --- ground truth, for the 3D view and for tests --------------------------------------
+    def true_q(self) -> Vector:
+        return np.array(self.data.qpos[self._qi])
+
+    def true_tcp_pose(self) -> tuple[Vector, Vector]:
+        """Position (3,) and rotation matrix (3, 3) of the tcp site, from MuJoCo."""
+        return (
+            np.array(self.data.site_xpos[self._tcp_site]),
+            np.array(self.data.site_xmat[self._tcp_site]).reshape(3, 3),
+        )
+
+    def plate_deflection(self) -> float:
+        """Downward deflection of the plate from rest [m]."""
+        return -float(self.data.qpos[self.cell_model.plate_qpos])
+
+    def contact_count(self) -> int:
+        return int(self.data.ncon)
+
+
+def _as_slice(index: np.ndarray) -> slice | np.ndarray:
+    """Contiguous indices as a slice (a view instead of a gather)."""
+    start = int(index[0])
+    if np.array_equal(index, np.arange(start, start + len(index))):
+        return slice(start, start + len(index))
+    return index

@@ -1,0 +1,42 @@
+"""Geometry of the simulated cell: table and compliant plate (shared by MuJoCo and the 3D view)."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class PlateSpec(BaseModel):
+    """A square plate on a vertical spring: the compliant environment the tool presses on."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    center: tuple[float, float] = Field((0.45, 0.0), description="plate centre x, y [m]")
+    half_size: float = Field(0.12, gt=0.0, le=0.5, description="half edge length [m]")
+    thickness: float = Field(0.02, gt=0.0, le=0.2, description="[m]")
+    top_height: float = Field(0.10, gt=0.0, le=1.0, description="top surface z at rest [m]")
+    stiffness: float = Field(18200.0, gt=0.0, le=1e7, description="spring stiffness [N/m]")
+    damping_ratio: float = Field(0.3, ge=0.0, le=5.0, description="spring damping ratio [-]")
+    mass: float = Field(0.3, gt=0.0, le=20.0, description="moving plate mass [kg]")
+
+
+class TableSpec(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    half_extents: tuple[float, float, float] = (0.6, 0.6, 0.02)
+    center: tuple[float, float] = (0.25, 0.0)
+    top_height: float = 0.0
+
+    @property
+    def box_center(self) -> tuple[float, float, float]:
+        return (self.center[0], self.center[1], self.top_height - self.half_extents[2])
+
+
+class CellSpec(BaseModel):
+    """Everything about the cell that is not the robot."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    table: TableSpec = TableSpec()
+    plate: PlateSpec = PlateSpec()
+    physics_dt: float = Field(0.001, gt=0.0, le=0.001, description="physics step [s] (>= 1 kHz)")
+    seed: int = Field(0, description="seed of the sensor noise")

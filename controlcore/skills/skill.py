@@ -1,0 +1,45 @@
+"""The skill lifecycle the executor drives: ``enter`` once, ``tick`` every cycle, ``exit`` once."""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from controlcore.itasc.task import Task
+from controlcore.robots.kinematics import RobotKinematics
+from controlcore.sim.cell import Measurement
+
+
+class SkillStatus(enum.Enum):
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+
+
+@dataclass(frozen=True)
+class TickContext:
+    """What a skill may read in one control tick (kinematics already updated at ``q``)."""
+
+    t: float  # time since the start of the run [s]
+    dt: float  # control period [s]
+    measurement: Measurement
+    kinematics: RobotKinematics
+
+
+@dataclass(frozen=True)
+class TickResult:
+    status: SkillStatus
+    levels: Sequence[Sequence[Task]]  # tasks by priority, highest first
+    reason: str = ""
+
+
+class Skill(Protocol):
+    def enter(self, ctx: TickContext) -> None: ...
+
+    def tick(self, ctx: TickContext) -> TickResult:
+        """Must not block: compute this cycle's tasks and status."""
+        ...
+
+    def exit(self) -> None: ...

@@ -1,0 +1,137 @@
+"""The ``taskbench`` command."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from controlcore.errors import TaskbenchError
+from controlcore.robots.profile import available_profiles
+
+
+def _serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from server.app import create_app
+    from server.settings import Settings
+
+    overrides: dict[str, Any] = {
+        key: value
+        for key, value in {
+            "host": args.host,
+            "port": args.port,
+            "viser_port": args.viser_port,
+            "data_dir": args.data_dir,
+            "robot": args.robot,
+            "realtime_factor": args.realtime_factor,
+            "viewer": False if args.no_viewer else None,
+        }.items()
+        if value is not None
+    }
+    try:
+        settings = Settings(**overrides)
+    except ValidationError as exc:
+        for error in exc.errors():
+            print(f"taskbench: {'.'.join(map(str, error['loc']))}: {error['msg']}", file=sys.stderr)
+        return 2
+    logging.basicConfig(
+        level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s"
+    )
+    print(f"taskbench: workbench  http://{settings.host}:{settings.port}/", flush=True)
+    print(f"taskbench: API docs   http://{settings.host}:{settings.port}/docs", flush=True)
+    if settings.viewer:
+        print(f"taskbench: 3D view    http://{settings.host}:{settings.viser_port}/", flush=True)
+    uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level="warning")
+    return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    """Run a program file headless and unpaced; print the run record as JSON."""
+    from controlcore.runtime.runtime import Runtime
+    from controlcore.skills.program import MoveToProgram
+
+    try:
+        data = yaml.safe_load(Path(args.program).read_text())
+        program = MoveToProgram.model_validate(data)
+        runtime = Runtime(args.robot)
+        record = runtime.submit(program)
+        record = runtime.run_until_finished(record.id, max_time=program.timeout + 1.0)
+    except (OSError, yaml.YAMLError) as exc:
+        print(f"taskbench: cannot read {args.program}: {exc}", file=sys.stderr)
+        return 2
+    except ValidationError as exc:
+        for error in exc.errors():
+            print(
+                f"taskbench: program.{'.'.join(map(str, error['loc']))}: {error['msg']}",
+                file=sys.stderr,
+            )
+        return 2
+    except TaskbenchError as exc:
+        print(f"taskbench: {exc}", file=sys.stderr)
+        return 2
+    out = {
+        "id": record.id,
+        "robot": record.robot,
+        "status": record.status.value,
+        "duration_s": record.duration,
+        "position_error_m": record.position_error,
+        "orientation_error_rad": record.orientation_error,
+        "reason": record.reason,
+    }
+    print(json.dumps(out, indent=2))
+    return 0 if record.status.value == "succeeded" else 1
+
+
+def _robots(_: argparse.Namespace) -> int:
+    from controlcore.robots.profile import load_profile
+
+    for name in available_profiles():
+        p = load_profile(name)
+        print(
+            f"{name:8s} {p.display_name:14s} {p.control_rate_hz:6.0f} Hz  {p.interface} interface"
+        )
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="taskbench", description="Task-space robot control workbench."
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+    serve = sub.add_parser(
+        "serve",
+        help="start the workbench (API, web page, 3D view) on a simulated cell",
+        description="Settings default to TASKBENCH_* environment variables; flags override them.",
+    )
+    serve.add_argument("--host", help="bind address (TASKBENCH_HOST, default 127.0.0.1)")
+    serve.add_argument("--port", type=int, help="API port (TASKBENCH_PORT, default 8000)")
+    serve.add_argument("--viser-port", type=int, help="3D view port (TASKBENCH_VISER_PORT, 8080)")
+    serve.add_argument("--data-dir", help="data directory (TASKBENCH_DATA_DIR)")
+    serve.add_argument("--robot", help=f"robot profile: {', '.join(available_profiles())}")
+    serve.add_argument("--realtime-factor", type=float, help="simulated s per wall s (1)")
+    serve.add_argument("--no-viewer", action="store_true", help="do not start the 3D view")
+    serve.set_defaults(func=_serve)
+    run = sub.add_parser("run", help="run a program file headless, as fast as possible")
+    run.add_argument("program", help="YAML or JSON program file")
+    run.add_argument("--robot", default="ur5", choices=available_profiles())
+    run.set_defaults(func=_run)
+    robots = sub.add_parser("robots", help="list the robot profiles")
+    robots.set_defaults(func=_robots)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    result: int = args.func(args)
+    return result
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

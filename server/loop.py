@@ -1,0 +1,103 @@
+"""The thread that paces the runtime's control tick to wall clock."""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from controlcore.runtime.runtime import Runtime
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class LoopStats:
+    ticks: int
+    period_target_ms: float
+    period_p50_ms: float
+    period_p99_ms: float
+    period_max_ms: float
+    tick_p99_us: float
+    overruns: int  # ticks that started more than one period late (the loop then resynchronizes)
+    errors: int
+
+
+class ControlLoop:
+    """Runs ``runtime.step()`` every ``control_period / realtime_factor`` seconds of wall clock.
+
+    The next deadline advances by one period per tick (no drift); when a tick starts more than
+    a full period late the loop counts an overrun and restarts its schedule from now rather
+    than bursting to catch up.
+    """
+
+    def __init__(self, runtime: Runtime, realtime_factor: float = 1.0, window: int = 2000) -> None:
+        if realtime_factor <= 0.0:
+            raise ValueError(f"realtime_factor must be > 0, got {realtime_factor}")
+        self.runtime = runtime
+        self.period = runtime.dt / realtime_factor
+        self._periods: deque[float] = deque(maxlen=window)
+        self._ticks_us: deque[float] = deque(maxlen=window)
+        self._ticks = 0
+        self._overruns = 0
+        self._errors = 0
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="taskbench-control", daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def stop(self, timeout: float = 2.0) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout)
+
+    @property
+    def running(self) -> bool:
+        return self._thread.is_alive()
+
+    def stats(self) -> LoopStats:
+        periods = np.array(self._periods) * 1e3
+        ticks = np.array(self._ticks_us)
+        if periods.size == 0:
+            periods = np.zeros(1)
+        return LoopStats(
+            ticks=self._ticks,
+            period_target_ms=self.period * 1e3,
+            period_p50_ms=float(np.percentile(periods, 50)),
+            period_p99_ms=float(np.percentile(periods, 99)),
+            period_max_ms=float(periods.max()),
+            tick_p99_us=float(np.percentile(ticks, 99)) if ticks.size else 0.0,
+            overruns=self._overruns,
+            errors=self._errors,
+        )
+
+    def _run(self) -> None:
+        period = self.period
+        next_deadline = time.perf_counter()
+        last_start: float | None = None
+        while not self._stop.is_set():
+            now = time.perf_counter()
+            wait = next_deadline - now
+            if wait > 0.0:
+                time.sleep(wait)
+                now = time.perf_counter()
+            elif -wait > period:
+                self._overruns += 1
+                next_deadline = now
+            if last_start is not None:
+                self._periods.append(now - last_start)
+            last_start = now
+            try:
+                self.runtime.step()
+            except Exception:  # keep the loop alive; the run is failed with the reason
+                self._errors += 1
+                log.exception("control tick failed")
+                self.runtime.fault("internal error in the control tick (see the server log)")
+            self._ticks_us.append((time.perf_counter() - now) * 1e6)
+            self._ticks += 1
+            next_deadline += period

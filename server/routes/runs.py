@@ -1,0 +1,54 @@
+"""Runs: start a program on the cell, read its state, stop it."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Depends, HTTPException, status
+
+from controlcore.errors import ProgramError, UnknownNameError
+from server.schemas import RunCreate, RunOut
+from server.services import Services, get_services
+
+router = APIRouter(prefix="/runs", tags=["runs"])
+
+ServicesDep = Annotated[Services, Depends(get_services)]
+
+
+def program_error_detail(exc: ProgramError) -> list[dict[str, object]]:
+    """A ProgramError in the shape of FastAPI's validation errors: ``loc`` names the field."""
+    loc = ["body", *exc.field.split(".")]
+    return [{"loc": loc, "msg": exc.reason, "type": "value_error.program"}]
+
+
+@router.post("", status_code=status.HTTP_201_CREATED)
+def create_run(body: RunCreate, services: ServicesDep) -> RunOut:
+    try:
+        record = services.runtime.submit(body.program)
+    except ProgramError as exc:
+        raise HTTPException(
+            status.HTTP_422_UNPROCESSABLE_CONTENT, program_error_detail(exc)
+        ) from exc
+    return RunOut.of(record)
+
+
+@router.get("")
+def list_runs(services: ServicesDep) -> list[RunOut]:
+    return [RunOut.of(r) for r in services.runtime.runs()]
+
+
+@router.get("/{run_id}")
+def get_run(run_id: str, services: ServicesDep) -> RunOut:
+    try:
+        return RunOut.of(services.runtime.run(run_id))
+    except UnknownNameError as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}") from exc
+
+
+@router.post("/{run_id}/stop", status_code=status.HTTP_202_ACCEPTED)
+def stop_run(run_id: str, services: ServicesDep) -> RunOut:
+    try:
+        services.runtime.stop(run_id)
+        return RunOut.of(services.runtime.run(run_id))
+    except UnknownNameError as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}") from exc

@@ -1,0 +1,58 @@
+"""Live WebSocket stream of the cell's state at a decimated rate."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from typing import Annotated
+
+from fastapi import APIRouter, Query, WebSocket, WebSocketDisconnect
+
+from controlcore.runtime.telemetry import Sample
+from server.services import Services
+
+router = APIRouter(tags=["stream"])
+
+
+def frame(sample: Sample, run_id: str | None, run_status: str | None) -> str:
+    return json.dumps(
+        {
+            "type": "sample",
+            "seq": sample.seq,
+            "t": sample.t,
+            "q": sample.q.tolist(),
+            "qd": sample.qd.tolist(),
+            "tcp": {
+                "position": sample.tcp_position.tolist(),
+                "quat_wxyz": sample.tcp_quat_wxyz.tolist(),
+            },
+            "wrench": sample.wrench.tolist(),
+            "limit_scale": sample.limit_scale,
+            "run": None if run_id is None else {"id": run_id, "status": run_status},
+        }
+    )
+
+
+@router.websocket("/stream")
+async def stream(
+    websocket: WebSocket,
+    rate: Annotated[float | None, Query(gt=0.0, le=200.0, description="frames per second")] = None,
+) -> None:
+    """Sends one JSON frame per period with joints, tool pose and wrench. A slow client only
+    delays its own frames; the control loop never waits for it."""
+    services: Services = websocket.app.state.services
+    period = 1.0 / (rate or services.settings.stream_rate_hz)
+    runtime = services.runtime
+    await websocket.accept()
+    last_seq = -1
+    try:
+        while True:
+            sample = runtime.telemetry.latest()
+            if sample is not None and sample.seq != last_seq:
+                last_seq = sample.seq
+                run_id = runtime.active_run_id
+                status = runtime.run(run_id).status.value if run_id is not None else None
+                await websocket.send_text(frame(sample, run_id, status))
+            await asyncio.sleep(period)
+    except WebSocketDisconnect:
+        return

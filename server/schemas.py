@@ -1,0 +1,72 @@
+"""Request and response models of the REST API (they define the OpenAPI document)."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from controlcore.runtime.run import RunRecord, RunStatus
+from controlcore.skills.program import Program
+
+
+class RunCreate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    program: Program = Field(description="the program to run (today: one move_to)")
+
+
+class RunOut(BaseModel):
+    id: str
+    robot: str
+    status: RunStatus
+    program: dict[str, object]
+    created_at: float = Field(description="wall clock [s since epoch]")
+    started_at: float | None = Field(description="simulated time [s]")
+    ended_at: float | None = Field(description="simulated time [s]")
+    duration: float | None = Field(description="simulated run time [s]")
+    reason: str
+    position_error: float | None = Field(description="at the end [m]")
+    orientation_error: float | None = Field(description="at the end [rad]")
+
+    @staticmethod
+    def of(record: RunRecord) -> RunOut:
+        return RunOut(
+            id=record.id,
+            robot=record.robot,
+            status=record.status,
+            program=record.program,
+            created_at=record.created_at,
+            started_at=record.started_at,
+            ended_at=record.ended_at,
+            duration=record.duration,
+            reason=record.reason,
+            position_error=record.position_error,
+            orientation_error=record.orientation_error,
+        )
+
+
+class Health(BaseModel):
+    status: str
+    version: str
+
+
+class LoopOut(BaseModel):
+    running: bool
+    ticks: int
+    period_target_ms: float
+    period_p50_ms: float
+    period_p99_ms: float
+    period_max_ms: float
+    tick_p99_us: float
+    overruns: int
+    errors: int
+
+
+class Status(BaseModel):
+    robot: str
+    robot_name: str
+    control_rate_hz: float
+    realtime_factor: float
+    sim_time: float = Field(description="[s]")
+    loop: LoopOut
+    current_run: str | None
+    viewer_url: str | None

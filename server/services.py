@@ -1,0 +1,25 @@
+"""What the app builds in its lifespan and hands to the routes (no module-level state)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from fastapi import Request
+
+from controlcore.runtime.runtime import Runtime
+from server.loop import ControlLoop
+from server.settings import Settings
+from server.viewer import SceneViewer
+
+
+@dataclass
+class Services:
+    settings: Settings
+    runtime: Runtime
+    loop: ControlLoop
+    viewer: SceneViewer | None
+
+
+def get_services(request: Request) -> Services:
+    services: Services = request.app.state.services
+    return services

@@ -1,0 +1,164 @@
+"""The HTTP API with its lifespan: health, status, runs, the WebSocket stream, errors."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from server.app import create_app
+from server.settings import Settings
+
+MOVE = {
+    "program": {
+        "kind": "move_to",
+        "target": {"position": [0.45, 0.1, 0.25], "rpy": [3.14159, 0, 0]},
+    }
+}
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[TestClient]:
+    settings = Settings(
+        data_dir=tmp_path_factory.mktemp("data"), robot="ur5", realtime_factor=10.0, viewer=False
+    )
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+def wait_final(client: TestClient, run_id: str, timeout: float = 20.0) -> dict[str, object]:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        run: dict[str, object] = client.get(f"/api/v1/runs/{run_id}").json()
+        if run["status"] in ("succeeded", "failed", "stopped"):
+            return run
+        time.sleep(0.05)
+    raise AssertionError(f"run {run_id} did not finish in {timeout} s")
+
+
+def test_health(client: TestClient) -> None:
+    assert client.get("/api/v1/health").json()["status"] == "ok"
+
+
+def test_status_reports_robot_rate_and_loop(client: TestClient) -> None:
+    status = client.get("/api/v1/status").json()
+    assert status["robot"] == "ur5"
+    assert status["control_rate_hz"] == 125.0
+    assert status["loop"]["running"] is True
+    assert status["loop"]["period_target_ms"] == pytest.approx(8.0 / 10.0)
+    assert status["viewer_url"] is None
+
+
+def test_a_run_is_created_and_finishes(client: TestClient) -> None:
+    response = client.post("/api/v1/runs", json=MOVE)
+    assert response.status_code == 201
+    run_id = response.json()["id"]
+    run = wait_final(client, run_id)
+    assert run["status"] == "succeeded", run["reason"]
+    assert isinstance(run["position_error"], float) and run["position_error"] < 0.001
+    assert run_id in [r["id"] for r in client.get("/api/v1/runs").json()]
+
+
+def test_stream_delivers_joint_pose_and_wrench_frames(client: TestClient) -> None:
+    with client.websocket_connect("/api/v1/stream?rate=50") as ws:
+        frames = [ws.receive_json() for _ in range(5)]
+    seqs = [f["seq"] for f in frames]
+    assert seqs == sorted(seqs) and len(set(seqs)) == 5
+    frame = frames[-1]
+    assert len(frame["q"]) == 6
+    assert len(frame["tcp"]["position"]) == 3 and len(frame["tcp"]["quat_wxyz"]) == 4
+    assert len(frame["wrench"]) == 6
+    assert frame["wrench"][2] == pytest.approx(0.4 * 9.81, abs=0.3)  # the tool's weight
+
+
+def test_stream_frames_follow_a_running_program(client: TestClient) -> None:
+    run_id = client.post("/api/v1/runs", json=MOVE).json()["id"]
+    with client.websocket_connect("/api/v1/stream?rate=100") as ws:
+        seen = [ws.receive_json()["run"] for _ in range(10)]
+    assert {"id": run_id, "status": "running"} in seen
+    wait_final(client, run_id)
+
+
+@pytest.mark.parametrize(
+    ("body", "loc"),
+    [
+        (
+            {"program": {"target": {"position": [0.4, "a", 0.3]}}},
+            ["body", "program", "target", "position", 1],
+        ),
+        (
+            {"program": {"target": {"position": [0.4, 0.0]}}},
+            ["body", "program", "target", "position", 2],
+        ),
+        (
+            {"program": {"target": {"position": [0.4, 0.0, 0.3]}, "max_speed": -1}},
+            ["body", "program", "max_speed"],
+        ),
+        (
+            {"program": {"target": {"position": [0.4, 0.0, 0.3]}, "speed": 1}},
+            ["body", "program", "speed"],
+        ),
+        (
+            {"program": {"target": {"position": [2.0, 0.0, 0.3]}}},
+            ["body", "program", "target", "position"],
+        ),
+        ({}, ["body", "program"]),
+    ],
+)
+def test_bad_run_input_gets_422_naming_the_field(
+    client: TestClient, body: dict[str, object], loc: list[object]
+) -> None:
+    before = len(client.get("/api/v1/runs").json())
+    response = client.post("/api/v1/runs", json=body)
+    assert response.status_code == 422
+    assert loc in [error["loc"] for error in response.json()["detail"]]
+    assert len(client.get("/api/v1/runs").json()) == before
+
+
+def test_non_finite_numbers_are_rejected(client: TestClient) -> None:
+    raw = '{"program": {"target": {"position": [0.4, NaN, 0.3]}}}'
+    response = client.post(
+        "/api/v1/runs", content=raw, headers={"content-type": "application/json"}
+    )
+    assert response.status_code == 422
+    assert ["body", "program", "target", "position", 1] in [
+        e["loc"] for e in response.json()["detail"]
+    ]
+
+
+def test_unknown_run_is_404(client: TestClient) -> None:
+    assert client.get("/api/v1/runs/doesnotexist").status_code == 404
+    assert client.post("/api/v1/runs/doesnotexist/stop").status_code == 404
+
+
+def test_stop_over_rest(client: TestClient) -> None:
+    slow = {"program": {"target": {"position": [0.3, 0.35, 0.4]}, "max_speed": 0.02}}
+    run_id = client.post("/api/v1/runs", json=slow).json()["id"]
+    assert client.post(f"/api/v1/runs/{run_id}/stop").status_code == 202
+    assert wait_final(client, run_id)["status"] == "stopped"
+
+
+def test_openapi_and_workbench_page_are_served(client: TestClient) -> None:
+    schema = client.get("/openapi.json").json()
+    assert "/api/v1/runs" in schema["paths"]
+    assert client.get("/docs").status_code == 200
+    page = client.get("/")
+    assert page.status_code == 200 and "taskbench" in page.text
+    assert client.get("/web/app.js").status_code == 200
+
+
+def test_settings_come_from_the_environment(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    monkeypatch.setenv("TASKBENCH_PORT", "9123")
+    monkeypatch.setenv("TASKBENCH_DATA_DIR", str(tmp_path))
+    monkeypatch.setenv("TASKBENCH_ROBOT", "panda")
+    settings = Settings()
+    assert (settings.port, settings.data_dir, settings.robot) == (9123, tmp_path, "panda")
+    assert settings.host == "127.0.0.1" and settings.viser_port == 8080
+    monkeypatch.setenv("TASKBENCH_ROBOT", "kuka")
+    with pytest.raises(ValueError, match="unknown robot profile 'kuka'"):
+        Settings()

@@ -1,0 +1,46 @@
+"""Examples and the headless command run as documented."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_move_to_example_succeeds_on_every_robot() -> None:
+    out = subprocess.run(
+        [sys.executable, "examples/move_to.py"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    rows = [line.split() for line in out.stdout.splitlines()[1:]]
+    assert sorted(r[0] for r in rows) == ["panda", "ur5", "xarm7"]
+    assert all(r[1] == "succeeded" for r in rows)
+    assert all(float(r[3]) < 1.0 for r in rows)  # final error below 1 mm
+
+
+def test_headless_run_of_a_library_program() -> None:
+    program = ROOT / "skill_library" / "programs" / "approach_plate.yaml"
+    out = subprocess.run(
+        [sys.executable, "-m", "server.cli", "run", str(program), "--robot", "xarm7"],
+        cwd=ROOT, capture_output=True, text=True,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    record = json.loads(out.stdout)
+    assert record["status"] == "succeeded" and record["position_error_m"] < 1e-3
+
+
+def test_headless_run_names_a_bad_field(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("kind: move_to\ntarget: {position: [0.4, 0.0]}\n")
+    out = subprocess.run(
+        [sys.executable, "-m", "server.cli", "run", str(bad)], cwd=ROOT, capture_output=True,
+        text=True,
+    )  # fmt: skip
+    assert out.returncode == 2
+    assert "program.target.position.2" in out.stderr and "Traceback" not in out.stderr
