@@ -82,7 +82,7 @@ class SceneViewer:
             return
         self.robot.update_cfg(sample.q_true)
         self.tcp.position = sample.tcp_position
-        self.tcp.wxyz = sample.tcp_quat_wxyz
+        self.tcp.wxyz = quat_wxyz(sample.tcp_rotation)
         target = self.runtime.active_target()
         if target is None:
             self.target.visible = False

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from controlcore.itasc import PrioritizedSolver, Task, scale_to_box, scale_twist
+from controlcore.itasc import PrioritizedSolver, Task, TaskShapeError, scale_to_box, scale_twist
 
 
 def jacobian_planar(q: tuple[float, ...]) -> np.ndarray:
@@ -60,8 +60,11 @@ def test_3r_conflicting_secondary_task_leaves_the_primary_exact() -> None:
 
 
 def test_task_shapes_must_agree() -> None:
-    with pytest.raises(ValueError, match="do not agree"):
-        Task("bad", np.zeros((2, 3)), np.zeros(3), np.ones(3))
+    solver = PrioritizedSolver(3)
+    with pytest.raises(TaskShapeError, match=r"task bad: .* do not agree"):
+        solver.solve([[Task("bad", np.zeros((2, 3)), np.zeros(3), np.ones(3))]])
+    with pytest.raises(TaskShapeError, match=r"expected \(1, 3\)"):
+        solver.solve([[Task.unweighted("wide", np.zeros((1, 4)), np.zeros(1))]])
 
 
 def test_joint_limit_scaling_is_uniform() -> None:

@@ -9,6 +9,7 @@ from controlcore.itasc.solver import (
     Solution,
     SolveReport,
     TaskReport,
+    TaskShapeError,
 )
 from controlcore.itasc.task import Task
 
@@ -23,6 +24,7 @@ __all__ = [
     "SolveReport",
     "Task",
     "TaskReport",
+    "TaskShapeError",
     "invert",
     "scale_to_box",
     "scale_twist",

@@ -19,7 +19,7 @@ class Scaled:
 
 def scale_to_box(v: Vector, limits: Vector) -> Scaled:
     """Scale ``v`` uniformly so that ``|v_i| <= limits_i`` for every i (never per element)."""
-    ratio = float(np.max(np.abs(v) / limits)) if v.size else 0.0
+    ratio = float((np.abs(v) / limits).max()) if v.size else 0.0
     if ratio <= 1.0:
         return Scaled(v, 1.0)
     return Scaled(v / ratio, 1.0 / ratio)

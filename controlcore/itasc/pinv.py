@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -12,8 +12,7 @@ from scipy.linalg import lapack
 Matrix = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class Inverse:
+class Inverse(NamedTuple):
     """Both inverses of a matrix ``A`` (m x n) and what the damping did.
 
     ``damped``: ``V diag(s / (s^2 + lam_i^2)) U'`` with ``lam_i^2 = (1 - (s_i/eps)^2) lam^2`` for
@@ -32,13 +31,18 @@ def invert(a: Matrix, damping: float, eps: float, rank_tol: float = 1e-10) -> In
     """Damped and truncated inverses of ``a`` (m x n), see :class:`Inverse`.
 
     damping: lam, the damping at a singular value of 0; eps: singular value below which damping
-    starts (``eps = inf`` damps every direction uniformly, the classic damped least squares).
+    starts (``eps = inf`` damps every direction uniformly, the classic damped least squares);
+    rank_tol: singular values below ``rank_tol * max(1, s_max)`` count as zero.
     """
     if a.size == 0:
         return Inverse(np.zeros((a.shape[1], a.shape[0])), np.zeros((a.shape[1], 0)), 0.0, 0.0)
     u, s, vt, info = lapack.dgesvd(a, full_matrices=0)  # LAPACK directly: a third the overhead
     if info != 0:
         u, s, vt = np.linalg.svd(a, full_matrices=False)  # raises LinAlgError if it fails too
+    s_min = float(s[-1])
+    tol = rank_tol * max(1.0, float(s[0]))
+    if s_min >= eps and s_min > tol:  # regular: no damping, full rank
+        return Inverse((vt.T / s) @ u.T, vt.T, s_min, 0.0)
     lam2 = damping * damping
     if eps == math.inf:
         damp2 = np.full(s.shape, lam2)
@@ -46,12 +50,7 @@ def invert(a: Matrix, damping: float, eps: float, rank_tol: float = 1e-10) -> In
         damp2 = 1.0 - (s / eps) ** 2
         np.maximum(damp2, 0.0, out=damp2)
         damp2 *= lam2
-    keep = s > rank_tol * max(1.0, float(s[0]))  # numerical rank
-    gain = s / (s * s + damp2 + ~keep)  # the added 1 only guards the dropped directions
-    gain[~keep] = 0.0
-    return Inverse(
-        damped=(vt.T * gain) @ u.T,
-        range_basis=vt[keep].T,
-        min_singular_value=float(s[-1]),
-        max_damping=math.sqrt(float(damp2.max())),
-    )
+    keep = s > tol  # numerical rank
+    gain = np.zeros_like(s)
+    gain[keep] = s[keep] / (s[keep] ** 2 + damp2[keep])
+    return Inverse((vt.T * gain) @ u.T, vt[keep].T, s_min, math.sqrt(float(damp2.max())))

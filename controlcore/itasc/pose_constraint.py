@@ -32,15 +32,19 @@ class PoseConstraint:
         self.target = target
         self.axes = tuple(axes)
         self.rows = np.array([POSE_AXES.index(a) for a in self.axes])
+        self._all_axes = self.axes == POSE_AXES
+        self._p_target = np.array(target.translation)
+        self._r_target_t = np.array(target.rotation.T)
 
     def feature(self, kin: RobotKinematics) -> Vector:
         """Current feature value ``y`` on all six axes, shape (6,)."""
-        pose = kin.pose(self.frame)
+        position, rotation = kin.placement(self.frame)
         y = np.empty(6)
-        y[:3] = pose.translation - self.target.translation
-        y[3:] = pin.log3(pose.rotation @ self.target.rotation.T)
+        y[:3] = position - self._p_target
+        y[3:] = pin.log3(rotation @ self._r_target_t)
         return y
 
     def jacobian(self, kin: RobotKinematics) -> Vector:
         """``dy/dq`` on the selected axes, shape (len(axes), nv)."""
-        return kin.jacobian(self.frame)[self.rows]
+        jac = kin.jacobian(self.frame)
+        return jac if self._all_axes else jac[self.rows]

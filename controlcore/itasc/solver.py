@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -25,31 +25,31 @@ from controlcore.itasc.task import Task
 Vector = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class TaskReport:
+class TaskReport(NamedTuple):
     name: str
     level: int
     residual: float  # || Psi qd - yd || with the final qd, in the task's own units
 
 
-@dataclass(frozen=True)
-class LevelReport:
+class LevelReport(NamedTuple):
     level: int
     residual: float  # stacked residual of the level
     min_singular_value: float  # of W Psi P on this level
     damping: float  # largest damping applied on this level
 
 
-@dataclass(frozen=True)
-class SolveReport:
+class SolveReport(NamedTuple):
     levels: tuple[LevelReport, ...]
     tasks: tuple[TaskReport, ...]
 
 
-@dataclass(frozen=True)
-class Solution:
+class Solution(NamedTuple):
     qd: Vector  # shape (nv,) joint velocity [rad/s]
     report: SolveReport
+
+
+class TaskShapeError(ValueError):
+    """A task's Jacobian, rate and weights do not fit together or the robot."""
 
 
 class PrioritizedSolver:
@@ -61,30 +61,44 @@ class PrioritizedSolver:
         self.nv = nv
         self.damping = damping
         self.eps = eps
+        self._eye = np.eye(nv)
 
     def solve(self, levels: Sequence[Sequence[Task]], posture: Vector | None = None) -> Solution:
         nv = self.nv
         qd = np.zeros(nv)
         projector: Vector | None = None  # None stands for the identity
+        used = [i for i, tasks in enumerate(levels) if tasks]
         stacked: list[tuple[int, Vector, Vector, float, float]] = []
-        for i, tasks in enumerate(levels):
-            if not tasks:
-                continue
-            if len(tasks) == 1:
-                psi, rate, w = tasks[0].jacobian, tasks[0].rate, tasks[0].weights
-            else:
-                psi = np.vstack([t.jacobian for t in tasks])  # shape (m, nv)
-                rate = np.concatenate([t.rate for t in tasks])  # shape (m,)
-                w = np.concatenate([t.weights for t in tasks])
+        for i in used:
+            psi, rate, w = _stack(levels[i], nv)
             a = w[:, None] * (psi if projector is None else psi @ projector)
             inv = invert(a, self.damping, self.eps)
             qd = qd + inv.damped @ (w * (rate - psi @ qd))
-            basis = inv.range_basis
-            projector = (np.eye(nv) if projector is None else projector) - basis @ basis.T
+            if i != used[-1] or posture is not None:  # the last projector is needed only then
+                basis = inv.range_basis
+                projector = (self._eye if projector is None else projector) - basis @ basis.T
             stacked.append((i, psi, rate, inv.min_singular_value, inv.max_damping))
         if posture is not None:
             qd = qd + (posture if projector is None else projector @ posture)
         return Solution(qd, _report(levels, stacked, qd))
+
+
+def _stack(tasks: Sequence[Task], nv: int) -> tuple[Vector, Vector, Vector]:
+    """Jacobian (m, nv), rate (m,) and weights (m,) of the tasks of one level."""
+    for t in tasks:
+        m = t.rate.shape[0]
+        if t.jacobian.shape != (m, nv) or t.weights.shape != (m,):
+            raise TaskShapeError(
+                f"task {t.name}: jacobian {t.jacobian.shape}, rate {t.rate.shape}, weights "
+                f"{t.weights.shape} do not agree (expected ({m}, {nv}), ({m},), ({m},))"
+            )
+    if len(tasks) == 1:
+        return tasks[0].jacobian, tasks[0].rate, tasks[0].weights
+    return (
+        np.vstack([t.jacobian for t in tasks]),
+        np.concatenate([t.rate for t in tasks]),
+        np.concatenate([t.weights for t in tasks]),
+    )
 
 
 def _report(
@@ -97,9 +111,14 @@ def _report(
     task_reports = []
     for i, psi, rate, s_min, damping in stacked:
         r = psi @ qd - rate
-        level_reports.append(LevelReport(i, math.sqrt(float(r @ r)), s_min, damping))
+        level_residual = math.sqrt(float(r @ r))
+        level_reports.append(LevelReport(i, level_residual, s_min, damping))
+        tasks = levels[i]
+        if len(tasks) == 1:
+            task_reports.append(TaskReport(tasks[0].name, i, level_residual))
+            continue
         row = 0
-        for t in levels[i]:
+        for t in tasks:
             m = t.rate.shape[0]
             seg = r[row : row + m]
             task_reports.append(TaskReport(t.name, i, math.sqrt(float(seg @ seg))))

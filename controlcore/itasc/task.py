@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -10,26 +10,18 @@ from numpy.typing import NDArray
 Vector = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class Task:
-    """Rows of the solver's equation system for one constraint.
+class Task(NamedTuple):
+    """Rows of the solver's equation system for one constraint (built every tick).
 
     jacobian: Psi, shape (m, nv); rate: yd°, shape (m,), the controller output in the feature's
-    units; weights: shape (m,), multiplies each row (makes m and rad comparable).
+    units; weights: shape (m,), multiplies each row (makes m and rad comparable). The solver
+    checks the shapes.
     """
 
     name: str
     jacobian: Vector
     rate: Vector
     weights: Vector
-
-    def __post_init__(self) -> None:
-        m = self.rate.shape[0]
-        if self.jacobian.ndim != 2 or self.jacobian.shape[0] != m or self.weights.shape != (m,):
-            raise ValueError(
-                f"task {self.name}: jacobian {self.jacobian.shape}, rate {self.rate.shape}, "
-                f"weights {self.weights.shape} do not agree"
-            )
 
     @staticmethod
     def unweighted(name: str, jacobian: Vector, rate: Vector) -> Task:

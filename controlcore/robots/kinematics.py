@@ -89,6 +89,12 @@ class RobotKinematics:
         """World pose of ``frame`` at the last :meth:`update` (a copy)."""
         return pin.SE3(self.data.oMf[self.frame_id(frame)])
 
+    def placement(self, frame: str) -> tuple[Vector, Vector]:
+        """World position (3,) and rotation matrix (3, 3) of ``frame`` at the last update
+        (copies: Pinocchio's own arrays change with the next update)."""
+        oMf = self.data.oMf[self.frame_id(frame)]
+        return oMf.translation.copy(), oMf.rotation.copy()
+
     def jacobian(self, frame: str) -> Vector:
         """Frame Jacobian, shape (6, nv): [linear; angular] velocity of the frame origin,
         expressed in world-aligned axes, at the last :meth:`update`."""

@@ -24,7 +24,7 @@ from controlcore.errors import UnknownNameError
 from controlcore.itasc.limits import scale_to_box
 from controlcore.itasc.solver import PrioritizedSolver, SolveReport
 from controlcore.robots.description import load_description
-from controlcore.robots.kinematics import TCP_FRAME, RobotKinematics, quat_wxyz
+from controlcore.robots.kinematics import TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.runtime.telemetry import Sample, TelemetryRing
@@ -141,25 +141,24 @@ class Runtime:
         qd = self._run_tick(m)
         limited = scale_to_box(qd, self._velocity_limits)
         self._measurement = self.cell.step(limited.value)
-        tcp = kin.pose(TCP_FRAME)
-        quat = quat_wxyz(tcp.rotation)
+        tcp_position, tcp_rotation = kin.placement(TCP_FRAME)
         self._seq += 1
         self.telemetry.append(
             Sample(
                 self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
-                self.cell.true_q(), limited.value, tcp.translation.copy(), quat, m.wrench,
+                self.cell.true_q(), limited.value, tcp_position, tcp_rotation, m.wrench,
                 limited.scale, self.cell.plate_deflection(),
             )
         )  # fmt: skip
 
     def run_until_finished(self, run_id: str, max_time: float = 60.0) -> RunRecord:
         """Step unpaced until the run ends or ``max_time`` simulated seconds have passed."""
+        record = self.run(run_id)  # raises for an unknown id
         end = self.time + max_time
-        while self.time < end:
+        live = self._runs[run_id]  # only this thread changes its status
+        while self.time < end and not live.status.final:
             self.step()
-            if self.run(run_id).status.final:
-                break
-        return self.run(run_id)
+        return self.run(record.id)
 
     def _run_tick(self, m: Measurement) -> np.ndarray:
         active = self._active

@@ -7,7 +7,7 @@ slow reader cannot stall the loop.
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -15,8 +15,7 @@ from numpy.typing import NDArray
 Vector = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class Sample:
+class Sample(NamedTuple):
     seq: int  # tick counter since the runtime started
     t: float  # simulated time [s]
     tick_us: float  # compute time of the tick (without the wait of a paced loop) [us]
@@ -25,7 +24,7 @@ class Sample:
     q_true: Vector  # simulator joint positions (nq,) [rad]
     qd_cmd: Vector  # commanded joint velocities (nq,) [rad/s]
     tcp_position: Vector  # (3,) [m], from the measured q
-    tcp_quat_wxyz: Vector  # (4,)
+    tcp_rotation: Vector  # (3, 3) rotation matrix, world from tcp
     wrench: Vector  # (6,) sensor frame [N, N m]
     limit_scale: float  # uniform joint velocity scaling of this tick, 1 = inactive
     plate_deflection: float  # downward deflection of the plate from rest [m]
@@ -42,7 +41,7 @@ def _dtype(nq: int) -> np.dtype:
             ("q_true", np.float64, (nq,)),
             ("qd_cmd", np.float64, (nq,)),
             ("tcp_position", np.float64, (3,)),
-            ("tcp_quat_wxyz", np.float64, (4,)),
+            ("tcp_rotation", np.float64, (3, 3)),
             ("wrench", np.float64, (6,)),
             ("limit_scale", np.float64),
             ("plate_deflection", np.float64),
@@ -62,7 +61,7 @@ class TelemetryRing:
     def append(self, s: Sample) -> None:
         row = (
             s.seq, s.t, s.tick_us, s.q, s.qd, s.q_true, s.qd_cmd,
-            s.tcp_position, s.tcp_quat_wxyz, s.wrench, s.limit_scale, s.plate_deflection,
+            s.tcp_position, s.tcp_rotation, s.wrench, s.limit_scale, s.plate_deflection,
         )  # fmt: skip
         with self._lock:
             self._buf[self._count % self.capacity] = row
@@ -100,7 +99,7 @@ def _to_sample(row: np.void) -> Sample:
         q_true=np.array(row["q_true"]),
         qd_cmd=np.array(row["qd_cmd"]),
         tcp_position=np.array(row["tcp_position"]),
-        tcp_quat_wxyz=np.array(row["tcp_quat_wxyz"]),
+        tcp_rotation=np.array(row["tcp_rotation"]),
         wrench=np.array(row["wrench"]),
         limit_scale=float(row["limit_scale"]),
         plate_deflection=float(row["plate_deflection"]),

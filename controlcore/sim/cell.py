@@ -8,7 +8,7 @@ controller gets back is the measurement ``feedback_delay_cycles`` old, as from a
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import mujoco
 import numpy as np
@@ -30,8 +30,7 @@ from controlcore.sim.scene import CellSpec
 Vector = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
-class Measurement:
+class Measurement(NamedTuple):
     """What the robot reports in one cycle.
 
     ``wrench`` is the wrench acting on the tool from below the sensor (contact, tool gravity,
@@ -72,13 +71,18 @@ class SimCell:
         self._upper = self.model.jnt_range[
             [self.model.joint(n).id for n in self.cell_model.joint_names], 1
         ]
-        self._force_adr = int(self.model.sensor(FORCE_SENSOR).adr[0])
-        self._torque_adr = int(self.model.sensor(TORQUE_SENSOR).adr[0])
+        force_adr = int(self.model.sensor(FORCE_SENSOR).adr[0])
+        if int(self.model.sensor(TORQUE_SENSOR).adr[0]) != force_adr + 3:
+            raise ConfigurationError("force and torque sensor readings must be adjacent")
+        self._wrench_slice = slice(force_adr, force_adr + 6)
+        self._velocity_interface = profile.interface == "velocity"
         self._tcp_site = int(self.model.site(TCP_SITE).id)
         self._rng = np.random.default_rng(self.spec.seed)
         self._noise = np.array(
             [profile.ft_sensor.noise_force] * 3 + [profile.ft_sensor.noise_torque] * 3
         )
+        self._noise_block = np.zeros((0, 6))  # pre-drawn sensor noise, used row by row
+        self._noise_row = 0
         self._range = np.array(
             [profile.ft_sensor.range_force] * 3 + [profile.ft_sensor.range_torque] * 3
         )
@@ -103,7 +107,7 @@ class SimCell:
         mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[self._qi] = q
         self._q_ref = q.copy()
-        if self.profile.interface == "velocity":
+        if self._velocity_interface:
             self.data.act[:] = q  # the servo's integrated reference
         else:
             self.data.ctrl[:] = q
@@ -116,22 +120,26 @@ class SimCell:
     def step(self, qd_command: Vector) -> Measurement:
         """Run one control cycle with the joint velocity command ``qd_command`` [rad/s]."""
         applied = self._command.push(qd_command.copy())
-        if self.profile.interface == "velocity":
+        if self._velocity_interface:
             self.data.ctrl[:] = applied
         else:  # position increments, extrapolated from the last commanded position
-            self._q_ref = np.clip(
-                self._q_ref + applied * self.profile.control_period, self._lower, self._upper
-            )
-            self.data.ctrl[:] = self._q_ref
+            q_ref = self._q_ref
+            q_ref += applied * self.profile.control_period
+            np.minimum(q_ref, self._upper, out=q_ref)
+            np.maximum(q_ref, self._lower, out=q_ref)
+            self.data.ctrl[:] = q_ref
         mujoco.mj_step(self.model, self.data, nstep=self.substeps)
         return self._feedback.push(self._sample())
 
     def _sample(self) -> Measurement:
         d = self.data
-        wrench = self._noise * self._rng.standard_normal(6)
+        if self._noise_row == len(self._noise_block):
+            self._noise_block = self._noise * self._rng.standard_normal((1024, 6))
+            self._noise_row = 0
+        wrench = self._noise_block[self._noise_row].copy()
+        self._noise_row += 1
         # MuJoCo reports what the flange exerts on the tool; the sensor shows the opposite.
-        wrench[:3] -= d.sensordata[self._force_adr : self._force_adr + 3]
-        wrench[3:] -= d.sensordata[self._torque_adr : self._torque_adr + 3]
+        wrench -= d.sensordata[self._wrench_slice]
         np.minimum(wrench, self._range, out=wrench)  # the sensor saturates at its range
         np.maximum(wrench, -self._range, out=wrench)
         return Measurement(float(d.time), d.qpos[self._qi].copy(), d.qvel[self._vi].copy(), wrench)

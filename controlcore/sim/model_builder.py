@@ -57,8 +57,8 @@ def _robot_spec(description: RobotDescription) -> mujoco.MjSpec:
 def _add_cell(spec: mujoco.MjSpec, profile: RobotProfile, cell: CellSpec) -> None:
     spec.option.timestep = cell.physics_dt
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
-    for geom in spec.geoms:
-        geom.contype, geom.conaffinity = _ROBOT_BITS
+    for geom in spec.geoms:  # the robot's own links
+        geom.contype, geom.conaffinity = _ROBOT_BITS if cell.link_collisions else (0, 0)
     for body in spec.bodies:
         body.gravcomp = 1.0  # the robot controller compensates its own links' gravity
 

@@ -39,4 +39,9 @@ class CellSpec(BaseModel):
     table: TableSpec = TableSpec()
     plate: PlateSpec = PlateSpec()
     physics_dt: float = Field(0.001, gt=0.0, le=0.001, description="physics step [s] (>= 1 kHz)")
+    link_collisions: bool = Field(
+        False,
+        description="let the robot's links (not only the tool tip) collide with table and plate; "
+        "costs about a third of the physics time",
+    )
     seed: int = Field(0, description="seed of the sensor noise")

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import enum
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 from controlcore.itasc.task import Task
 from controlcore.robots.kinematics import RobotKinematics
@@ -18,8 +17,7 @@ class SkillStatus(enum.Enum):
     FAILED = "failed"
 
 
-@dataclass(frozen=True)
-class TickContext:
+class TickContext(NamedTuple):
     """What a skill may read in one control tick (kinematics already updated at ``q``)."""
 
     t: float  # time since the start of the run [s]
@@ -28,8 +26,7 @@ class TickContext:
     kinematics: RobotKinematics
 
 
-@dataclass(frozen=True)
-class TickResult:
+class TickResult(NamedTuple):
     status: SkillStatus
     levels: Sequence[Sequence[Task]]  # tasks by priority, highest first
     reason: str = ""

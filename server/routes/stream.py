@@ -8,6 +8,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Query, WebSocket, WebSocketDisconnect
 
+from controlcore.robots.kinematics import quat_wxyz
 from controlcore.runtime.telemetry import Sample
 from server.services import Services
 
@@ -24,7 +25,7 @@ def frame(sample: Sample, run_id: str | None, run_status: str | None) -> str:
             "qd": sample.qd.tolist(),
             "tcp": {
                 "position": sample.tcp_position.tolist(),
-                "quat_wxyz": sample.tcp_quat_wxyz.tolist(),
+                "quat_wxyz": quat_wxyz(sample.tcp_rotation).tolist(),
             },
             "wrench": sample.wrench.tolist(),
             "limit_scale": sample.limit_scale,
