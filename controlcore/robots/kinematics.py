@@ -60,6 +60,7 @@ class RobotKinematics:
         self.lower = np.array(self.model.lowerPositionLimit, dtype=float)  # shape (nq,)
         self.upper = np.array(self.model.upperPositionLimit, dtype=float)  # shape (nq,)
         self._ids: dict[str, int] = {}
+        self._placements: dict[str, tuple[Vector, Vector]] = {}  # of the last update
 
     @property
     def nq(self) -> int:
@@ -84,6 +85,7 @@ class RobotKinematics:
         """Compute all frame placements and joint Jacobians at ``q`` (shape (nq,))."""
         pin.computeJointJacobians(self.model, self.data, q)
         pin.updateFramePlacements(self.model, self.data)
+        self._placements.clear()
 
     def pose(self, frame: str) -> pin.SE3:
         """World pose of ``frame`` at the last :meth:`update` (a copy)."""
@@ -91,9 +93,12 @@ class RobotKinematics:
 
     def placement(self, frame: str) -> tuple[Vector, Vector]:
         """World position (3,) and rotation matrix (3, 3) of ``frame`` at the last update
-        (copies: Pinocchio's own arrays change with the next update)."""
-        oMf = self.data.oMf[self.frame_id(frame)]
-        return oMf.translation.copy(), oMf.rotation.copy()
+        (copies of Pinocchio's arrays, shared by the callers until the next update: read only)."""
+        cached = self._placements.get(frame)
+        if cached is None:
+            oMf = self.data.oMf[self.frame_id(frame)]
+            cached = self._placements[frame] = (oMf.translation.copy(), oMf.rotation.copy())
+        return cached
 
     def jacobian(self, frame: str) -> Vector:
         """Frame Jacobian, shape (6, nv): [linear; angular] velocity of the frame origin,

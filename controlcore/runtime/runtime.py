@@ -209,6 +209,8 @@ class Runtime:
         self._active = None
 
     def _apply_commands(self) -> None:
+        if self._commands.empty():
+            return
         while True:
             try:
                 command = self._commands.get_nowait()
