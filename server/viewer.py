@@ -36,6 +36,19 @@ class SceneViewer:
             "/target", axes_length=0.08, axes_radius=0.004, visible=False
         )
         self.tcp = self.server.scene.add_frame("/tcp", axes_length=0.05, axes_radius=0.003)
+        tool = runtime.profile.tool
+        probe = tool.length - tool.tip_radius
+        self.server.scene.add_cylinder(
+            "/tcp/probe", radius=tool.radius, height=probe, color=(50, 50, 60),
+            position=(0.0, 0.0, -tool.tip_radius - probe / 2),
+        )  # fmt: skip
+        self.server.scene.add_icosphere(
+            "/tcp/tip", radius=tool.tip_radius, color=(230, 100, 30),
+            position=(0.0, 0.0, -tool.tip_radius),
+        )  # fmt: skip
+        self.server.gui.configure_theme(control_layout="collapsible", show_logo=False)
+        self.server.initial_camera.position = (1.4, -1.1, 0.9)
+        self.server.initial_camera.look_at = (0.35, 0.0, 0.2)
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name="taskbench-viewer", daemon=True)
 
