@@ -1,5 +1,7 @@
 """Controllers: map a feature's measurement and reference to a feature rate."""
 
+from controlcore.controllers.base import Controller
+from controlcore.controllers.feedforward import FeedforwardController
 from controlcore.controllers.proportional import ProportionalController
 
-__all__ = ["ProportionalController"]
+__all__ = ["Controller", "FeedforwardController", "ProportionalController"]

@@ -1,4 +1,4 @@
-"""Proportional passthrough: ``u = feedforward + K (reference - measurement)``."""
+"""Proportional passthrough: ``u = K (reference - measurement)``."""
 
 from __future__ import annotations
 
@@ -19,8 +19,5 @@ class ProportionalController:
     def reset(self) -> None:
         """Stateless; present for the controller interface."""
 
-    def update(
-        self, measurement: Vector, reference: Vector, dt: float, feedforward: Vector | None = None
-    ) -> Vector:
-        u = self.gain * (reference - measurement)
-        return u if feedforward is None else u + feedforward
+    def update(self, measurement: Vector, reference: Vector, dt: float) -> Vector:
+        return self.gain * (reference - measurement)

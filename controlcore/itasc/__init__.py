@@ -1,8 +1,10 @@
 """iTaSC: constraints in task space resolved into joint velocities by priority."""
 
+from controlcore.itasc.constraint import Constraint
+from controlcore.itasc.frames import EntryFrame, FrameRegistry, ObjectFrame
 from controlcore.itasc.limits import Scaled, scale_to_box, scale_twist
 from controlcore.itasc.pinv import Inverse, invert
-from controlcore.itasc.pose_constraint import POSE_AXES, PoseConstraint
+from controlcore.itasc.resolver import Resolution, TaskSpaceResolver, group_by_priority
 from controlcore.itasc.solver import (
     LevelReport,
     PrioritizedSolver,
@@ -14,17 +16,22 @@ from controlcore.itasc.solver import (
 from controlcore.itasc.task import Task
 
 __all__ = [
-    "POSE_AXES",
+    "Constraint",
+    "EntryFrame",
+    "FrameRegistry",
     "Inverse",
     "LevelReport",
-    "PoseConstraint",
+    "ObjectFrame",
     "PrioritizedSolver",
+    "Resolution",
     "Scaled",
     "Solution",
     "SolveReport",
     "Task",
     "TaskReport",
     "TaskShapeError",
+    "TaskSpaceResolver",
+    "group_by_priority",
     "invert",
     "scale_to_box",
     "scale_twist",

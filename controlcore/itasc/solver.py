@@ -95,7 +95,7 @@ def _stack(tasks: Sequence[Task], nv: int) -> tuple[Vector, Vector, Vector]:
     if len(tasks) == 1:
         return tasks[0].jacobian, tasks[0].rate, tasks[0].weights
     return (
-        np.vstack([t.jacobian for t in tasks]),
+        np.concatenate([t.jacobian for t in tasks], axis=0),
         np.concatenate([t.rate for t in tasks]),
         np.concatenate([t.weights for t in tasks]),
     )

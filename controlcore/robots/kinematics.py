@@ -21,6 +21,16 @@ def tool_offset(profile: RobotProfile) -> pin.SE3:
     return pin.SE3(np.eye(3), np.array([0.0, 0.0, profile.tool.length]))
 
 
+_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+def _frozen(a: Vector) -> Vector:
+    """A read-only copy: cached results are shared, so nobody may change them in place."""
+    out = np.array(a)
+    out.flags.writeable = False
+    return out
+
+
 def quat_wxyz(rotation: Vector) -> Vector:
     """Unit quaternion [w, x, y, z] of a rotation matrix (3, 3)."""
     q = pin.Quaternion(rotation)
@@ -61,6 +71,7 @@ class RobotKinematics:
         self.upper = np.array(self.model.upperPositionLimit, dtype=float)  # shape (nq,)
         self._ids: dict[str, int] = {}
         self._placements: dict[str, tuple[Vector, Vector]] = {}  # of the last update
+        self._jacobians: dict[str, Vector] = {}  # of the last update
 
     @property
     def nq(self) -> int:
@@ -86,6 +97,7 @@ class RobotKinematics:
         pin.computeJointJacobians(self.model, self.data, q)
         pin.updateFramePlacements(self.model, self.data)
         self._placements.clear()
+        self._jacobians.clear()
 
     def pose(self, frame: str) -> pin.SE3:
         """World pose of ``frame`` at the last :meth:`update` (a copy)."""
@@ -93,19 +105,22 @@ class RobotKinematics:
 
     def placement(self, frame: str) -> tuple[Vector, Vector]:
         """World position (3,) and rotation matrix (3, 3) of ``frame`` at the last update
-        (copies of Pinocchio's arrays, shared by the callers until the next update: read only)."""
+        (read-only copies, computed once per update and shared by every caller)."""
         cached = self._placements.get(frame)
         if cached is None:
             oMf = self.data.oMf[self.frame_id(frame)]
-            cached = self._placements[frame] = (oMf.translation.copy(), oMf.rotation.copy())
+            cached = self._placements[frame] = (_frozen(oMf.translation), _frozen(oMf.rotation))
         return cached
 
     def jacobian(self, frame: str) -> Vector:
         """Frame Jacobian, shape (6, nv): [linear; angular] velocity of the frame origin,
-        expressed in world-aligned axes, at the last :meth:`update`."""
-        return pin.getFrameJacobian(
-            self.model, self.data, self.frame_id(frame), pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        )
+        expressed in world-aligned axes, at the last :meth:`update` (read-only, shared)."""
+        cached = self._jacobians.get(frame)
+        if cached is None:
+            cached = self._jacobians[frame] = _frozen(
+                pin.getFrameJacobian(self.model, self.data, self.frame_id(frame), _WORLD_ALIGNED)
+            )
+        return cached
 
     def forward(self, q: Vector, frame: str) -> pin.SE3:
         """Convenience: update at ``q`` and return the pose of ``frame``."""

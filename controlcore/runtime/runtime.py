@@ -21,15 +21,15 @@ import numpy as np
 import pinocchio as pin
 
 from controlcore.errors import UnknownNameError
-from controlcore.itasc.limits import scale_to_box
-from controlcore.itasc.solver import PrioritizedSolver, SolveReport
+from controlcore.itasc.frames import FrameRegistry
+from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
 from controlcore.robots.description import load_description
 from controlcore.robots.kinematics import TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.runtime.telemetry import Sample, TelemetryRing
 from controlcore.sim.cell import Measurement, SimCell
-from controlcore.sim.scene import CellSpec
+from controlcore.sim.scene import CellSpec, plate_frame
 from controlcore.skills.move_to import MoveToSkill
 from controlcore.skills.program import Program, check_program
 from controlcore.skills.skill import SkillStatus, TickContext
@@ -66,10 +66,15 @@ class Runtime:
         self.cell_spec = cell or CellSpec()
         self.kinematics = RobotKinematics(self.description, self.profile)
         self.cell = SimCell(self.profile, self.description, self.cell_spec)
-        self.solver = PrioritizedSolver(self.kinematics.nv)
+        self.resolver = TaskSpaceResolver(
+            self.kinematics,
+            np.asarray(self.profile.joint_velocity_limits, dtype=float),
+            TCP_FRAME,
+            self.profile.max_tool_speed,
+        )
+        self.frames = FrameRegistry({"plate": plate_frame(self.cell_spec)})
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
         self.dt = self.profile.control_period
-        self._velocity_limits = np.asarray(self.profile.joint_velocity_limits, dtype=float)
         self._commands: queue.SimpleQueue[_Start | _Stop] = queue.SimpleQueue()
         self._lock = threading.Lock()  # guards _runs, held only to copy a record
         self._runs: dict[str, RunRecord] = {}
@@ -77,7 +82,8 @@ class Runtime:
         self._active: _Active | None = None
         self._measurement: Measurement = self.cell.reset(np.asarray(self.profile.home, dtype=float))
         self._seq = 0
-        self.last_report: SolveReport | None = None
+        self._zero = np.zeros(self.kinematics.nv)
+        self.last_resolution: Resolution | None = None  # of the last tick with an active run
 
     # --- called from any thread -------------------------------------------------------------
     def submit(self, program: Program) -> RunRecord:
@@ -118,8 +124,7 @@ class Runtime:
     def active_target(self) -> pin.SE3 | None:
         """Target pose of the active move, if any (a copy; safe from any thread)."""
         active = self._active
-        constraint = active.skill.constraint if active is not None else None
-        return pin.SE3(constraint.target) if constraint is not None else None
+        return active.skill.target_pose() if active is not None else None
 
     @property
     def active_run_id(self) -> str | None:
@@ -138,16 +143,22 @@ class Runtime:
         m = self._measurement
         kin = self.kinematics
         kin.update(m.q)
-        qd = self._run_tick(m)
-        limited = scale_to_box(qd, self._velocity_limits)
-        self._measurement = self.cell.step(limited.value)
+        resolution = self._run_tick(m)
+        if resolution is None:
+            qd, scale, residual, damping = self._zero, 1.0, 0.0, 0.0
+        else:
+            qd, scale = resolution.qd, resolution.scale
+            levels = resolution.report.levels
+            residual = levels[0].residual if levels else 0.0
+            damping = max((lv.damping for lv in levels), default=0.0)
+        self._measurement = self.cell.step(qd)
         tcp_position, tcp_rotation = kin.placement(TCP_FRAME)
         self._seq += 1
         self.telemetry.append(
             Sample(
                 self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
-                self.cell.true_q(), limited.value, tcp_position, tcp_rotation, m.wrench,
-                limited.scale, self.cell.plate_deflection(),
+                self.cell.true_q(), qd, tcp_position, tcp_rotation, m.wrench,
+                scale, residual, damping, self.cell.plate_deflection(),
             )
         )  # fmt: skip
 
@@ -160,12 +171,12 @@ class Runtime:
             self.step()
         return self.run(record.id)
 
-    def _run_tick(self, m: Measurement) -> np.ndarray:
+    def _run_tick(self, m: Measurement) -> Resolution | None:
         active = self._active
         if active is None and self._pending:
             active = self._begin(self._pending.popleft(), m)
         if active is None:
-            return np.zeros(self.kinematics.nv)
+            return None
         ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics)
         result = active.skill.tick(ctx)
         if result.status is not SkillStatus.RUNNING:
@@ -173,13 +184,13 @@ class Runtime:
                 RunStatus.SUCCEEDED if result.status is SkillStatus.SUCCEEDED else RunStatus.FAILED
             )
             self._finish(final, result.reason)
-            return np.zeros(self.kinematics.nv)
-        solution = self.solver.solve(result.levels)
-        self.last_report = solution.report
-        if not math.isfinite(float(solution.qd @ solution.qd)):
+            return None
+        resolution = self.resolver.resolve(result.levels, m.q)
+        if not math.isfinite(float(resolution.qd @ resolution.qd)):
             self._finish(RunStatus.FAILED, "solver produced a non-finite joint velocity")
-            return np.zeros(self.kinematics.nv)
-        return solution.qd
+            return None
+        self.last_resolution = resolution
+        return resolution
 
     def _begin(self, start: _Start, m: Measurement) -> _Active | None:
         with self._lock:
@@ -188,7 +199,7 @@ class Runtime:
                 return None
             record.status = RunStatus.RUNNING
             record.started_at = m.t
-        skill = MoveToSkill(start.program)
+        skill = MoveToSkill(start.program, self.frames)
         skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
         self._active = _Active(record, skill, m.t)
         return self._active
@@ -198,14 +209,15 @@ class Runtime:
         if active is None:
             return
         active.skill.exit()
-        err = active.skill.error
+        skill = active.skill
         with self._lock:
             record = active.record
             record.status = status
             record.reason = reason
             record.ended_at = self._measurement.t
-            record.position_error = float(np.linalg.norm(err[:3]))
-            record.orientation_error = float(np.linalg.norm(err[3:]))
+            if math.isfinite(skill.position_error):
+                record.position_error = skill.position_error
+                record.orientation_error = skill.orientation_error
         self._active = None
 
     def _apply_commands(self) -> None:

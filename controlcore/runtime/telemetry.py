@@ -26,7 +26,9 @@ class Sample(NamedTuple):
     tcp_position: Vector  # (3,) [m], from the measured q
     tcp_rotation: Vector  # (3, 3) rotation matrix, world from tcp
     wrench: Vector  # (6,) sensor frame [N, N m]
-    limit_scale: float  # uniform joint velocity scaling of this tick, 1 = inactive
+    limit_scale: float  # uniform scaling by the speed and joint velocity limits, 1 = inactive
+    top_residual: float  # residual of the highest priority level (units of its tasks)
+    damping: float  # largest damping the solver applied (0 away from singularities)
     plate_deflection: float  # downward deflection of the plate from rest [m]
 
 
@@ -44,6 +46,8 @@ def _dtype(nq: int) -> np.dtype:
             ("tcp_rotation", np.float64, (3, 3)),
             ("wrench", np.float64, (6,)),
             ("limit_scale", np.float64),
+            ("top_residual", np.float64),
+            ("damping", np.float64),
             ("plate_deflection", np.float64),
         ]
     )
@@ -61,7 +65,8 @@ class TelemetryRing:
     def append(self, s: Sample) -> None:
         row = (
             s.seq, s.t, s.tick_us, s.q, s.qd, s.q_true, s.qd_cmd,
-            s.tcp_position, s.tcp_rotation, s.wrench, s.limit_scale, s.plate_deflection,
+            s.tcp_position, s.tcp_rotation, s.wrench, s.limit_scale, s.top_residual, s.damping,
+            s.plate_deflection,
         )  # fmt: skip
         with self._lock:
             self._buf[self._count % self.capacity] = row
@@ -102,5 +107,7 @@ def _to_sample(row: np.void) -> Sample:
         tcp_rotation=np.array(row["tcp_rotation"]),
         wrench=np.array(row["wrench"]),
         limit_scale=float(row["limit_scale"]),
+        top_residual=float(row["top_residual"]),
+        damping=float(row["damping"]),
         plate_deflection=float(row["plate_deflection"]),
     )

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+import pinocchio as pin
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -29,6 +31,12 @@ class TableSpec(BaseModel):
     @property
     def box_center(self) -> tuple[float, float, float]:
         return (self.center[0], self.center[1], self.top_height - self.half_extents[2])
+
+
+def plate_frame(cell: CellSpec) -> pin.SE3:
+    """Frame on the plate's top surface centre at rest, axes parallel to the world's."""
+    p = cell.plate
+    return pin.SE3(np.eye(3), np.array([p.center[0], p.center[1], p.top_height]))
 
 
 class CellSpec(BaseModel):

@@ -1,4 +1,5 @@
-"""Move to: drive the tool centre point to a pose with a proportional controller."""
+"""Move to: drive the tool centre point to a pose, with a proportional controller on a
+position and an orientation constraint (both on the top priority)."""
 
 from __future__ import annotations
 
@@ -8,50 +9,58 @@ import numpy as np
 import pinocchio as pin
 
 from controlcore.controllers.proportional import ProportionalController
-from controlcore.errors import RuntimeStateError
+from controlcore.itasc.constraint import Constraint
+from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
+from controlcore.itasc.features.position import PositionFeature
+from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.limits import scale_twist
-from controlcore.itasc.pose_constraint import PoseConstraint
-from controlcore.itasc.task import Task
 from controlcore.robots.kinematics import TCP_FRAME
 from controlcore.skills.program import MoveToProgram
 from controlcore.skills.skill import SkillStatus, TickContext, TickResult
 
-_ZERO6 = np.zeros(6)
-
 
 class MoveToSkill:
-    def __init__(self, program: MoveToProgram, frame: str = TCP_FRAME) -> None:
+    def __init__(
+        self, program: MoveToProgram, frames: FrameRegistry | None = None, tool: str = TCP_FRAME
+    ) -> None:
         self.program = program
-        self.frame = frame
-        self.controller = ProportionalController(program.gain)
-        self.constraint: PoseConstraint | None = None
+        world = (frames or FrameRegistry()).resolve("world", tool)
+        target = program.target
+        self.position = Constraint(
+            "move_to.position",
+            PositionFeature(tool, world),
+            ProportionalController(program.gain),
+            reference=np.asarray(target.position, dtype=float),
+        )
+        self.orientation_feature = OrientationFeature(
+            tool, world, rpy_matrix(*target.rpy) if target.rpy is not None else None
+        )
+        self.orientation = Constraint(
+            "move_to.orientation", self.orientation_feature, ProportionalController(program.gain)
+        )
+        self.tool = tool
         self._inside_since: float | None = None
-        self.error = np.zeros(6)  # last feature value y (target at 0) [m, rad]
-        self._weights = np.ones(6)
+        self.position_error = math.inf  # [m]
+        self.orientation_error = math.inf  # [rad]
 
     def enter(self, ctx: TickContext) -> None:
-        target = self.program.target
-        rotation = (
-            pin.rpy.rpyToMatrix(*target.rpy)
-            if target.rpy is not None
-            else ctx.kinematics.pose(self.frame).rotation
-        )
-        self.constraint = PoseConstraint(
-            self.frame, pin.SE3(rotation, np.asarray(target.position, dtype=float))
-        )
-        self.controller.reset()
+        if self.program.target.rpy is None:  # keep the orientation held at the start
+            self.orientation_feature.set_target(ctx.kinematics.placement(self.tool)[1])
+        for c in (self.position, self.orientation):
+            c.enter(ctx.kinematics)
         self._inside_since = None
 
+    def target_pose(self) -> pin.SE3:
+        return pin.SE3(self.orientation_feature.target, self.position.reference)
+
     def tick(self, ctx: TickContext) -> TickResult:
-        c = self.constraint
-        if c is None:
-            raise RuntimeStateError("MoveToSkill.tick before enter")
-        y = c.feature(ctx.kinematics)
-        self.error = y
+        kin, m = ctx.kinematics, ctx.measurement
+        p_task = self.position.task(kin, m, ctx.dt)
+        r_task = self.orientation.task(kin, m, ctx.dt)
+        self.position_error = _norm(self.position.error())
+        self.orientation_error = _norm(self.orientation.measured)
         tol = self.program.tolerance
-        p_err, r_err = _norm(y[:3]), _norm(y[3:])
-        inside = p_err <= tol.position and r_err <= tol.orientation
-        if inside:
+        if self.position_error <= tol.position and self.orientation_error <= tol.orientation:
             if self._inside_since is None:
                 self._inside_since = ctx.t
             if ctx.t - self._inside_since >= self.program.settle_time:
@@ -63,12 +72,15 @@ class MoveToSkill:
                 SkillStatus.FAILED,
                 (),
                 f"timeout after {self.program.timeout:.1f} s: position error "
-                f"{p_err * 1e3:.1f} mm, orientation error {math.degrees(r_err):.2f} deg",
+                f"{self.position_error * 1e3:.1f} mm, orientation error "
+                f"{math.degrees(self.orientation_error):.2f} deg",
             )
-        rate = self.controller.update(y, _ZERO6, ctx.dt)
-        rate = scale_twist(rate, self.program.max_speed, self.program.max_angular_speed).value
-        task = Task("move_to", c.jacobian(ctx.kinematics), rate, self._weights)
-        return TickResult(SkillStatus.RUNNING, ((task,),))
+        twist = np.concatenate((p_task.rate, r_task.rate))
+        scale = scale_twist(twist, self.program.max_speed, self.program.max_angular_speed).scale
+        if scale < 1.0:
+            p_task = p_task._replace(rate=p_task.rate * scale)
+            r_task = r_task._replace(rate=r_task.rate * scale)
+        return TickResult(SkillStatus.RUNNING, ((p_task, r_task),))
 
     def exit(self) -> None:
         self._inside_since = None
