@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from controlcore.controllers.base import Controller
 from controlcore.itasc.features.base import Feature
@@ -26,9 +26,9 @@ class Constraint:
         name: str,
         feature: Feature,
         controller: Controller,
-        reference: Vector | float = 0.0,
+        reference: ArrayLike = 0.0,
         priority: int = 0,
-        weight: Vector | float = 1.0,
+        weight: ArrayLike = 1.0,
     ) -> None:
         if priority < 0:
             raise ValueError(f"constraint {name}: priority must be >= 0, got {priority}")
@@ -44,17 +44,15 @@ class Constraint:
         self.measured = np.zeros(m)  # y of the last tick
         self.rate = np.zeros(m)  # controller output of the last tick
 
-    def _vector(self, value: Vector | float, m: int, what: str) -> Vector:
-        v = (
-            np.broadcast_to(np.asarray(value, dtype=float), (m,)).copy()
-            if np.ndim(value) == 0
-            else np.asarray(value, dtype=float)
-        )
+    def _vector(self, value: ArrayLike, m: int, what: str) -> Vector:
+        v = np.asarray(value, dtype=float)
+        if v.ndim == 0:
+            v = np.full(m, float(v))
         if v.shape != (m,):
             raise ValueError(f"constraint {self.name}: {what} has shape {v.shape}, axes are {m}")
         return v
 
-    def set_reference(self, reference: Vector | float) -> None:
+    def set_reference(self, reference: ArrayLike) -> None:
         self.reference = self._vector(reference, len(self.feature.axes), "reference")
 
     def enter(self, kin: RobotKinematics) -> None:

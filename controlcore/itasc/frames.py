@@ -30,6 +30,7 @@ class ObjectFrame:
         self.position = np.array(pose.translation)  # shape (3,) [m]
         self.rotation = np.array(pose.rotation)  # shape (3, 3), world from frame
         self.rotation_t = self.rotation.T.copy()  # frame from world
+        self.is_world = bool(np.array_equal(self.rotation, np.eye(3)) and not self.position.any())
 
     def enter(self, kin: RobotKinematics) -> None:
         """Called when the owning skill is entered; fixed frames need nothing."""

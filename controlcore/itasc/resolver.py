@@ -1,25 +1,26 @@
 """From active constraints to one joint velocity command, with every limit applied.
 
-1. Tasks grouped by priority are solved by the :class:`PrioritizedSolver` (posture term, if
-   any, in the last null space).
+1. Tasks grouped by priority are solved by recursive null-space projection (posture term,
+   if any, in the last null space).
 2. Joint position limits: a joint that would come closer than ``limit_margin`` to a limit
    within ``limit_horizon`` seconds gets a guard row on a new top level that caps its rate;
    the tasks are re-solved below it, so they keep their directions where the arm allows.
-3. Cartesian speed limit of the tool, then joint velocity limits: both by uniform scaling of
+3. The posture term yields first: it is shortened until the joint velocity limits hold.
+4. Cartesian speed limit of the tool, then joint velocity limits: both by uniform scaling of
    the whole command (never per joint, which would change the direction).
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
+from controlcore.itasc import kernel
 from controlcore.itasc.constraint import Constraint
-from controlcore.itasc.solver import PrioritizedSolver, SolveReport
+from controlcore.itasc.solver import RANK_TOL, PrioritizedSolver, SolveReport, stack
 from controlcore.itasc.task import Task
 from controlcore.robots.kinematics import RobotKinematics
 from controlcore.sim.cell import Measurement
@@ -29,7 +30,7 @@ Vector = NDArray[np.float64]
 
 class Resolution(NamedTuple):
     qd: Vector  # shape (nv,) commanded joint velocity [rad/s]
-    report: SolveReport  # residuals of the tasks (guard level excluded), before scaling
+    report: SolveReport  # residuals of the tasks before the uniform scaling
     joint_scale: float  # uniform factor for the joint velocity limits (1 = inactive)
     speed_scale: float  # uniform factor for the Cartesian speed limit (1 = inactive)
     guarded: tuple[str, ...]  # joints held back by their position limits
@@ -39,16 +40,11 @@ class Resolution(NamedTuple):
         return self.joint_scale * self.speed_scale
 
 
-def _without_guard(report: SolveReport) -> SolveReport:
-    """The report of a solve with the guard on top, numbered as if the guard were not there."""
-    return SolveReport(
-        tuple(lv._replace(level=lv.level - 1) for lv in report.levels[1:]),
-        tuple(t._replace(level=t.level - 1) for t in report.tasks if t.level > 0),
-    )
-
-
 def group_by_priority(tasks: Sequence[tuple[int, Task]]) -> list[list[Task]]:
     """Tasks tagged with their priority (0 highest) -> solver levels, highest first."""
+    first = tasks[0][0] if tasks else 0
+    if all(p == first for p, _ in tasks):
+        return [[t for _, t in tasks]]
     levels: dict[int, list[Task]] = {}
     for priority, task in tasks:
         levels.setdefault(priority, []).append(task)
@@ -73,18 +69,19 @@ class TaskSpaceResolver:
         """velocity_limits: (nv,) [rad/s]; max_tool_speed [m/s]; limit_margin [rad] kept
         from every joint position limit; limit_horizon [s]: how far ahead the guard looks;
         posture: joint positions (nq,) pulled towards with ``posture_gain`` [1/s]."""
+        if limit_horizon <= 0.0 or max_tool_speed <= 0.0:
+            raise ValueError("limit_horizon and max_tool_speed must be > 0")
         self.kin = kin
         self.solver = PrioritizedSolver(kin.nv, damping, eps)
         self.velocity_limits = np.asarray(velocity_limits, dtype=float)
         self.tool_frame = tool_frame
         self.max_tool_speed = max_tool_speed
-        self.limit_margin = limit_margin
         self.limit_horizon = limit_horizon
         self.posture = None if posture is None else np.asarray(posture, dtype=float)
         self.posture_gain = posture_gain
-        self._eye = np.eye(kin.nv)
         self._upper = kin.upper - limit_margin  # shape (nq,) [rad]
         self._lower = kin.lower + limit_margin
+        self._zero = np.zeros(kin.nv)
 
     def resolve_constraints(
         self, constraints: Sequence[Constraint], m: Measurement, dt: float
@@ -94,48 +91,22 @@ class TaskSpaceResolver:
         return self.resolve(group_by_priority(tasks), m.q)
 
     def resolve(self, levels: Sequence[Sequence[Task]], q: Vector) -> Resolution:
-        posture = None
-        if self.posture is not None and self.posture_gain > 0.0:
-            posture = self.posture_gain * (self.posture - q)
-        solution = self.solver.solve(levels, posture)
-        qd, report = solution.qd, solution.report
-        guarded: list[int] = []
-        for _ in range(self.kin.nv):  # each pass guards at least one more joint
-            newly = self._approaching_limits(qd, q, guarded)
-            if not newly:
-                break
-            guarded.extend(newly)
-            guard = self._guard_task(qd, q, guarded)
-            guarded_solution = self.solver.solve([[guard], *levels], posture)
-            qd, report = guarded_solution.qd, _without_guard(guarded_solution.report)
-        speed_scale = 1.0
-        v = self.kin.jacobian(self.tool_frame)[:3] @ qd
-        speed = math.sqrt(float(v @ v))
-        if speed > self.max_tool_speed:
-            speed_scale = self.max_tool_speed / speed
-            qd = qd * speed_scale
-        ratio = float((np.abs(qd) / self.velocity_limits).max())
-        joint_scale = 1.0
-        if ratio > 1.0:
-            joint_scale = 1.0 / ratio
-            qd = qd * joint_scale
-        names = tuple(self.kin.joint_names[i] for i in guarded)
-        return Resolution(qd, report, joint_scale, speed_scale, names)
-
-    def _bounds(self, q: Vector) -> tuple[Vector, Vector]:
-        """Largest allowed joint rates down (<= 0) and up (>= 0) [rad/s]."""
-        h = self.limit_horizon
-        return np.minimum(self._lower - q, 0.0) / h, np.maximum(self._upper - q, 0.0) / h
-
-    def _approaching_limits(self, qd: Vector, q: Vector, guarded: list[int]) -> list[int]:
-        low, high = self._bounds(q)
-        over = (qd < low - 1e-12) | (qd > high + 1e-12)
-        if not over.any():
-            return []
-        return [int(i) for i in np.flatnonzero(over) if i not in guarded]
-
-    def _guard_task(self, qd: Vector, q: Vector, guarded: list[int]) -> Task:
-        low, high = self._bounds(q)
-        idx = np.array(guarded)
-        rate = np.clip(qd[idx], low[idx], high[idx])
-        return Task("joint limits", self._eye[idx], rate, np.ones(len(idx)))
+        s = stack(levels, self.kin.nv)
+        use_posture = self.posture is not None and self.posture_gain > 0.0
+        posture = self.posture_gain * (self.posture - q) if use_posture else self._zero  # type: ignore[operator]
+        if not s.tasks and not use_posture:
+            return Resolution(self._zero.copy(), SolveReport(), 1.0, 1.0, ())
+        qd, level_res, task_res, s_min, damping, speed, joint, guarded = kernel.resolve(
+            s.psi, s.rate, s.weight, s.level_start, s.task_start, posture, use_posture,
+            self.solver.damping, self.solver.eps, RANK_TOL, q, self._lower, self._upper,
+            self.limit_horizon, np.ascontiguousarray(self.kin.jacobian(self.tool_frame)[:3]),
+            self.max_tool_speed, self.velocity_limits,
+        )  # fmt: skip
+        names = (
+            ()
+            if not guarded.any()
+            else tuple(n for n, g in zip(self.kin.joint_names, guarded, strict=True) if g)
+        )
+        return Resolution(
+            qd, SolveReport(s, level_res, task_res, s_min, damping), joint, speed, names
+        )

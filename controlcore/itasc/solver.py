@@ -7,22 +7,24 @@ For levels ``i = 1..k`` (highest first), with ``A_i = W_i Psi_i P_{i-1}``::
     qd   = qd_k + P_k p                                    (optional posture rate p)
 
 Several tasks on one level are stacked. The projectors come from an undamped truncated SVD,
-so they stay idempotent and a lower level cannot change a higher level's task rate.
+so they stay idempotent and a lower level cannot change a higher level's task rate. The
+arithmetic runs in the compiled :mod:`controlcore.itasc.kernel`.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
 
-from controlcore.itasc.pinv import invert
+from controlcore.itasc import kernel
 from controlcore.itasc.task import Task
 
 Vector = NDArray[np.float64]
+
+RANK_TOL = 1e-10  # singular values below RANK_TOL * max(1, s_max) count as zero
 
 
 class TaskReport(NamedTuple):
@@ -38,9 +40,56 @@ class LevelReport(NamedTuple):
     damping: float  # largest damping applied on this level
 
 
-class SolveReport(NamedTuple):
-    levels: tuple[LevelReport, ...]
-    tasks: tuple[TaskReport, ...]
+class SolveReport:
+    """Per level and per task residuals; the named tuples are built only when read."""
+
+    __slots__ = ("_damping", "_level_res", "_levels", "_s_min", "_stacked", "_task_res", "_tasks")
+
+    def __init__(
+        self,
+        stacked: Stacked | None = None,
+        level_residuals: Vector | None = None,
+        task_residuals: Vector | None = None,
+        s_min: Vector | None = None,
+        damping: Vector | None = None,
+    ) -> None:
+        empty = np.zeros(0)
+        self._stacked = stacked
+        self._level_res = empty if level_residuals is None else level_residuals
+        self._task_res = empty if task_residuals is None else task_residuals
+        self._s_min = empty if s_min is None else s_min
+        self._damping = empty if damping is None else damping
+        self._levels: tuple[LevelReport, ...] | None = None
+        self._tasks: tuple[TaskReport, ...] | None = None
+
+    @property
+    def top_residual(self) -> float:
+        """Residual of the highest level (0 without tasks)."""
+        return float(self._level_res[0]) if self._level_res.size else 0.0
+
+    @property
+    def max_damping(self) -> float:
+        return float(self._damping.max()) if self._damping.size else 0.0
+
+    @property
+    def levels(self) -> tuple[LevelReport, ...]:
+        if self._levels is None:
+            index = self._stacked.level_index if self._stacked is not None else ()
+            self._levels = tuple(
+                LevelReport(i, float(self._level_res[k]), float(self._s_min[k]),
+                            float(self._damping[k]))
+                for k, i in enumerate(index)
+            )  # fmt: skip
+        return self._levels
+
+    @property
+    def tasks(self) -> tuple[TaskReport, ...]:
+        if self._tasks is None:
+            flat = self._stacked.tasks if self._stacked is not None else ()
+            self._tasks = tuple(
+                TaskReport(t.name, i, float(self._task_res[k])) for k, (i, t) in enumerate(flat)
+            )
+        return self._tasks
 
 
 class Solution(NamedTuple):
@@ -52,6 +101,77 @@ class TaskShapeError(ValueError):
     """A task's Jacobian, rate and weights do not fit together or the robot."""
 
 
+class Stacked(NamedTuple):
+    """Tasks of all non-empty levels as one system, with the row where each level and task
+    starts, and the caller's index of each level."""
+
+    psi: Vector  # (M, nv)
+    rate: Vector  # (M,)
+    weight: Vector  # (M,)
+    level_start: NDArray[np.int64]  # (L + 1,)
+    task_start: NDArray[np.int64]  # (T + 1,)
+    level_index: tuple[int, ...]  # (L,)
+    tasks: tuple[tuple[int, Task], ...]  # (T,) with their level index
+
+
+_LAYOUTS: dict[tuple[tuple[int, int], ...], tuple[NDArray[np.int64], NDArray[np.int64]]] = {}
+
+
+def _starts(layout: tuple[tuple[int, int], ...]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """First rows of every level and task for ``layout`` ((level, rows) per task), cached:
+    a program's task layout repeats tick after tick."""
+    cached = _LAYOUTS.get(layout)
+    if cached is None:
+        level_start, task_start, rows = [0], [0], 0
+        for k, (level, m) in enumerate(layout):
+            rows += m
+            task_start.append(rows)
+            if k + 1 == len(layout) or layout[k + 1][0] != level:
+                level_start.append(rows)
+        cached = (np.array(level_start, dtype=np.int64), np.array(task_start, dtype=np.int64))
+        if len(_LAYOUTS) < 4096:
+            _LAYOUTS[layout] = cached
+    return cached
+
+
+def stack(levels: Sequence[Sequence[Task]], nv: int) -> Stacked:
+    flat = tuple((i, t) for i, tasks in enumerate(levels) for t in tasks)
+    for _, t in flat:
+        m = t.rate.shape[0]
+        if t.jacobian.shape != (m, nv) or t.weights.shape != (m,):
+            raise TaskShapeError(
+                f"task {t.name}: jacobian {t.jacobian.shape}, rate {t.rate.shape}, weights "
+                f"{t.weights.shape} do not agree (expected ({m}, {nv}), ({m},), ({m},))"
+            )
+    if not flat:
+        empty = np.zeros(0)
+        return Stacked(np.zeros((0, nv)), empty, empty, np.zeros(1, np.int64),
+                       np.zeros(1, np.int64), (), ())  # fmt: skip
+    level_start, task_start = _starts(tuple((i, t.rate.shape[0]) for i, t in flat))
+    level_index = tuple(i for i, tasks in enumerate(levels) if tasks)
+    if len(flat) == 1:
+        t = flat[0][1]
+        return Stacked(t.jacobian, t.rate, t.weights, level_start, task_start, level_index, flat)
+    return Stacked(
+        np.concatenate([t.jacobian for _, t in flat], axis=0),
+        np.concatenate([t.rate for _, t in flat]),
+        np.concatenate([t.weights for _, t in flat]),
+        level_start,
+        task_start,
+        level_index,
+        flat,
+    )
+
+
+def report(s: Stacked, qd: Vector, s_min: Vector, damping: Vector) -> SolveReport:
+    """Residuals of every level and task with ``qd``."""
+    if not s.tasks:
+        return SolveReport()
+    level_res = kernel.residuals(s.psi, s.rate, qd, s.level_start)
+    task_res = kernel.residuals(s.psi, s.rate, qd, s.task_start)
+    return SolveReport(s, level_res, task_res, s_min, damping)
+
+
 class PrioritizedSolver:
     """damping: lam of the damped inverse; eps: singular value where damping starts."""
 
@@ -61,66 +181,17 @@ class PrioritizedSolver:
         self.nv = nv
         self.damping = damping
         self.eps = eps
-        self._eye = np.eye(nv)
+        self._no_posture = np.zeros(nv)
 
     def solve(self, levels: Sequence[Sequence[Task]], posture: Vector | None = None) -> Solution:
-        nv = self.nv
-        qd = np.zeros(nv)
-        projector: Vector | None = None  # None stands for the identity
-        used = [i for i, tasks in enumerate(levels) if tasks]
-        stacked: list[tuple[int, Vector, Vector, float, float]] = []
-        for i in used:
-            psi, rate, w = _stack(levels[i], nv)
-            a = w[:, None] * (psi if projector is None else psi @ projector)
-            inv = invert(a, self.damping, self.eps)
-            qd = qd + inv.damped @ (w * (rate - psi @ qd))
-            if i != used[-1] or posture is not None:  # the last projector is needed only then
-                basis = inv.range_basis
-                projector = (self._eye if projector is None else projector) - basis @ basis.T
-            stacked.append((i, psi, rate, inv.min_singular_value, inv.max_damping))
-        if posture is not None:
-            qd = qd + (posture if projector is None else projector @ posture)
-        return Solution(qd, _report(levels, stacked, qd))
-
-
-def _stack(tasks: Sequence[Task], nv: int) -> tuple[Vector, Vector, Vector]:
-    """Jacobian (m, nv), rate (m,) and weights (m,) of the tasks of one level."""
-    for t in tasks:
-        m = t.rate.shape[0]
-        if t.jacobian.shape != (m, nv) or t.weights.shape != (m,):
-            raise TaskShapeError(
-                f"task {t.name}: jacobian {t.jacobian.shape}, rate {t.rate.shape}, weights "
-                f"{t.weights.shape} do not agree (expected ({m}, {nv}), ({m},), ({m},))"
-            )
-    if len(tasks) == 1:
-        return tasks[0].jacobian, tasks[0].rate, tasks[0].weights
-    return (
-        np.concatenate([t.jacobian for t in tasks], axis=0),
-        np.concatenate([t.rate for t in tasks]),
-        np.concatenate([t.weights for t in tasks]),
-    )
-
-
-def _report(
-    levels: Sequence[Sequence[Task]],
-    stacked: list[tuple[int, Vector, Vector, float, float]],
-    qd: Vector,
-) -> SolveReport:
-    """Residuals of every level and task with the final ``qd``."""
-    level_reports = []
-    task_reports = []
-    for i, psi, rate, s_min, damping in stacked:
-        r = psi @ qd - rate
-        level_residual = math.sqrt(float(r @ r))
-        level_reports.append(LevelReport(i, level_residual, s_min, damping))
-        tasks = levels[i]
-        if len(tasks) == 1:
-            task_reports.append(TaskReport(tasks[0].name, i, level_residual))
-            continue
-        row = 0
-        for t in tasks:
-            m = t.rate.shape[0]
-            seg = r[row : row + m]
-            task_reports.append(TaskReport(t.name, i, math.sqrt(float(seg @ seg))))
-            row += m
-    return SolveReport(tuple(level_reports), tuple(task_reports))
+        s = stack(levels, self.nv)
+        if not s.tasks:
+            qd = np.zeros(self.nv) if posture is None else np.asarray(posture, dtype=float)
+            return Solution(qd, SolveReport())
+        tasks_qd, null_posture, s_min, damping = kernel.solve_levels(
+            s.psi, s.rate, s.weight, s.level_start,
+            self._no_posture if posture is None else np.asarray(posture, dtype=float),
+            posture is not None, self.damping, self.eps, RANK_TOL,
+        )  # fmt: skip
+        qd = tasks_qd + null_posture
+        return Solution(qd, report(s, qd, s_min, damping))

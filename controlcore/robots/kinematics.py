@@ -72,6 +72,7 @@ class RobotKinematics:
         self._ids: dict[str, int] = {}
         self._placements: dict[str, tuple[Vector, Vector]] = {}  # of the last update
         self._jacobians: dict[str, Vector] = {}  # of the last update
+        self.revision = 0  # counts updates, for callers that cache per update
 
     @property
     def nq(self) -> int:
@@ -98,6 +99,7 @@ class RobotKinematics:
         pin.updateFramePlacements(self.model, self.data)
         self._placements.clear()
         self._jacobians.clear()
+        self.revision += 1
 
     def pose(self, frame: str) -> pin.SE3:
         """World pose of ``frame`` at the last :meth:`update` (a copy)."""
@@ -117,9 +119,11 @@ class RobotKinematics:
         expressed in world-aligned axes, at the last :meth:`update` (read-only, shared)."""
         cached = self._jacobians.get(frame)
         if cached is None:
-            cached = self._jacobians[frame] = _frozen(
-                pin.getFrameJacobian(self.model, self.data, self.frame_id(frame), _WORLD_ALIGNED)
+            cached = pin.getFrameJacobian(
+                self.model, self.data, self.frame_id(frame), _WORLD_ALIGNED
             )
+            cached.flags.writeable = False  # a fresh array, shared from now on
+            self._jacobians[frame] = cached
         return cached
 
     def forward(self, q: Vector, frame: str) -> pin.SE3:

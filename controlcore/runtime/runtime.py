@@ -148,9 +148,8 @@ class Runtime:
             qd, scale, residual, damping = self._zero, 1.0, 0.0, 0.0
         else:
             qd, scale = resolution.qd, resolution.scale
-            levels = resolution.report.levels
-            residual = levels[0].residual if levels else 0.0
-            damping = max((lv.damping for lv in levels), default=0.0)
+            residual = resolution.report.top_residual
+            damping = resolution.report.max_damping
         self._measurement = self.cell.step(qd)
         tcp_position, tcp_rotation = kin.placement(TCP_FRAME)
         self._seq += 1

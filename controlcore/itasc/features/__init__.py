@@ -3,6 +3,7 @@
 from controlcore.itasc.features.base import Feature, select_axes
 from controlcore.itasc.features.joint import JointPositionFeature
 from controlcore.itasc.features.orientation import ORIENTATION_AXES, OrientationFeature, rpy_matrix
+from controlcore.itasc.features.pose import POSE_AXES, PoseFeature
 from controlcore.itasc.features.position import POSITION_AXES, PositionFeature
 from controlcore.itasc.features.velocity import (
     ANGULAR_AXES,
@@ -15,7 +16,8 @@ from controlcore.itasc.features.wrench import (
     TORQUE_AXES,
     ForceFeature,
     TorqueFeature,
-    wrench_at,
+    force_on_environment,
+    moment_on_environment,
 )
 
 __all__ = [
@@ -23,6 +25,7 @@ __all__ = [
     "FORCE_AXES",
     "LINEAR_AXES",
     "ORIENTATION_AXES",
+    "POSE_AXES",
     "POSITION_AXES",
     "TORQUE_AXES",
     "AngularVelocityFeature",
@@ -31,9 +34,11 @@ __all__ = [
     "JointPositionFeature",
     "LinearVelocityFeature",
     "OrientationFeature",
+    "PoseFeature",
     "PositionFeature",
     "TorqueFeature",
+    "force_on_environment",
+    "moment_on_environment",
     "rpy_matrix",
     "select_axes",
-    "wrench_at",
 ]

@@ -44,19 +44,26 @@ class OrientationFeature:
         self._target_t = self.target.T.copy()
         self.axes, self._rows = select_axes(axes, ORIENTATION_AXES, "orientation")
         self._all = self.axes == ORIENTATION_AXES
-        self._error = np.eye(3)
+        self._error = np.eye(3)  # E of the kinematics revision below
+        self._revision = -1
 
     def set_target(self, target: Vector) -> None:
         """New target rotation (3, 3) in the object frame."""
         self.target = np.asarray(target, dtype=float)
         self._target_t = self.target.T.copy()
+        self._revision = -1
 
     def enter(self, kin: RobotKinematics) -> None:
         self.frame.enter(kin)
 
     def _error_rotation(self, kin: RobotKinematics) -> Vector:
-        _, rotation = kin.placement(self.tool)
-        return self.frame.rotation_t @ rotation @ self._target_t
+        if self._revision != kin.revision:
+            _, rotation = kin.placement(self.tool)
+            if not self.frame.is_world:
+                rotation = self.frame.rotation_t @ rotation
+            self._error = rotation @ self._target_t
+            self._revision = kin.revision
+        return self._error
 
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
         y = pin.log3(self._error_rotation(kin))
@@ -64,6 +71,8 @@ class OrientationFeature:
 
     def jacobian(self, kin: RobotKinematics) -> Vector:
         error = self._error_rotation(kin)
-        omega = self.frame.rotation_t @ kin.jacobian(self.tool)[3:]  # shape (3, nv)
+        omega = kin.jacobian(self.tool)[3:]  # shape (3, nv)
+        if not self.frame.is_world:
+            omega = self.frame.rotation_t @ omega
         jac = pin.Jlog3(error) @ error.T @ omega
         return jac if self._all else jac[self._rows]

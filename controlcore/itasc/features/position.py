@@ -26,9 +26,12 @@ class PositionFeature:
 
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
         position, _ = kin.placement(self.tool)
-        y = self.frame.rotation_t @ (position - self.frame.position)
-        return y if self._all else y[self._rows]
+        frame = self.frame
+        y = position if frame.is_world else frame.rotation_t @ (position - frame.position)
+        return y.copy() if self._all else y[self._rows]
 
     def jacobian(self, kin: RobotKinematics) -> Vector:
-        jac = self.frame.rotation_t @ kin.jacobian(self.tool)[:3]  # shape (3, nv)
+        jac = kin.jacobian(self.tool)[:3]  # shape (3, nv)
+        if not self.frame.is_world:
+            jac = self.frame.rotation_t @ jac
         return jac if self._all else jac[self._rows]

@@ -22,14 +22,26 @@ FORCE_AXES = ("fx", "fy", "fz")
 TORQUE_AXES = ("mx", "my", "mz")
 
 
-def wrench_at(kin: RobotKinematics, m: Measurement, tool: str) -> tuple[Vector, Vector]:
-    """Force and moment (world axes) the tool exerts on its environment, moment about the
-    origin of ``tool``. The sensor measures the wrench acting on the tool, in sensor axes."""
+def cross(a: Vector, b: Vector) -> Vector:
+    """``a x b`` for 3-vectors (``np.cross`` costs ten times as much on arrays this small)."""
+    return np.array(
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    )
+
+
+def force_on_environment(kin: RobotKinematics, m: Measurement) -> Vector:
+    """Force (world axes) the tool exerts on its environment; the sensor measures the force
+    acting on the tool, in sensor axes."""
+    _, sensor_rotation = kin.placement(SENSOR_FRAME)
+    return -(sensor_rotation @ m.wrench[:3])
+
+
+def moment_on_environment(kin: RobotKinematics, m: Measurement, tool: str) -> Vector:
+    """Moment (world axes) the tool exerts on its environment, about the origin of ``tool``."""
     sensor_position, sensor_rotation = kin.placement(SENSOR_FRAME)
     tool_position, _ = kin.placement(tool)
     force = -(sensor_rotation @ m.wrench[:3])
-    moment = -(sensor_rotation @ m.wrench[3:]) + np.cross(sensor_position - tool_position, force)
-    return force, moment
+    return -(sensor_rotation @ m.wrench[3:]) + cross(sensor_position - tool_position, force)
 
 
 class _Wrench:
@@ -46,15 +58,19 @@ class _Wrench:
     def enter(self, kin: RobotKinematics) -> None:
         self.frame.enter(kin)
 
-    def _part(self, force: Vector, moment: Vector) -> Vector:
+    def _world(self, kin: RobotKinematics, m: Measurement) -> Vector:
         raise NotImplementedError
 
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
-        y = self.frame.rotation_t @ self._part(*wrench_at(kin, m, self.tool))
+        y = self._world(kin, m)
+        if not self.frame.is_world:
+            y = self.frame.rotation_t @ y
         return y if self._all else y[self._rows]
 
     def jacobian(self, kin: RobotKinematics) -> Vector:
-        jac = self.frame.rotation_t @ kin.jacobian(self.tool)[self._block]
+        jac = kin.jacobian(self.tool)[self._block]
+        if not self.frame.is_world:
+            jac = self.frame.rotation_t @ jac
         return jac if self._all else jac[self._rows]
 
 
@@ -63,8 +79,8 @@ class ForceFeature(_Wrench):
     _known = FORCE_AXES
     _block = slice(0, 3)
 
-    def _part(self, force: Vector, moment: Vector) -> Vector:
-        return force
+    def _world(self, kin: RobotKinematics, m: Measurement) -> Vector:
+        return force_on_environment(kin, m)
 
 
 class TorqueFeature(_Wrench):
@@ -72,5 +88,5 @@ class TorqueFeature(_Wrench):
     _known = TORQUE_AXES
     _block = slice(3, 6)
 
-    def _part(self, force: Vector, moment: Vector) -> Vector:
-        return moment
+    def _world(self, kin: RobotKinematics, m: Measurement) -> Vector:
+        return moment_on_environment(kin, m, self.tool)

@@ -1,0 +1,84 @@
+"""Pose of a tool frame relative to a target pose in an object frame: position and
+orientation in one feature (any subset of x, y, z, rx, ry, rz).
+
+``y = [R_o' (p_tool - p_o); log3(E)]`` with ``E = R_o' R_tool R_d'`` (see the position and
+orientation features); one constraint instead of two for "move to" and "hold pose".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from controlcore.itasc.features.base import Vector, select_axes
+from controlcore.itasc.frames import ObjectFrame
+from controlcore.robots.kinematics import RobotKinematics
+from controlcore.sim.cell import Measurement
+
+POSE_AXES = ("x", "y", "z", "rx", "ry", "rz")
+
+
+class PoseFeature:
+    unit = "m, rad"
+
+    def __init__(
+        self,
+        tool: str,
+        frame: ObjectFrame,
+        target_rotation: Vector | None = None,
+        axes: Sequence[str] = POSE_AXES,
+    ) -> None:
+        """target_rotation: wanted tool orientation (3, 3) in the object frame (identity if
+        omitted); the wanted position is the constraint's reference on x, y, z."""
+        self.tool = tool
+        self.frame = frame
+        self.axes, self._rows = select_axes(axes, POSE_AXES, "pose")
+        self._all = self.axes == POSE_AXES
+        self.set_target(np.eye(3) if target_rotation is None else target_rotation)
+        self._y = np.zeros(6)
+        self._jac = np.zeros((6, 0))
+
+    def set_target(self, rotation: Vector) -> None:
+        self.target_rotation = np.asarray(rotation, dtype=float)
+        self._target_t = self.target_rotation.T.copy()
+        self._revision = -1
+
+    def enter(self, kin: RobotKinematics) -> None:
+        self.frame.enter(kin)
+        self._revision = -1
+
+    def _update(self, kin: RobotKinematics) -> None:
+        """Value and Jacobian on all six axes, once per kinematics update."""
+        if self._revision == kin.revision:
+            return
+        frame = self.frame
+        position, rotation = kin.placement(self.tool)
+        jac = kin.jacobian(self.tool)  # shape (6, nv), world-aligned
+        if frame.is_world:
+            p, r, jv, jw = position, rotation, jac[:3], jac[3:]
+        else:
+            rt = frame.rotation_t
+            p, r, jv, jw = (
+                rt @ (position - frame.position),
+                rt @ rotation,
+                rt @ jac[:3],
+                rt @ jac[3:],
+            )
+        error = r @ self._target_t
+        y = np.empty(6)
+        y[:3] = p
+        y[3:] = pin.log3(error)
+        full = np.empty((6, jac.shape[1]))
+        full[:3] = jv
+        full[3:] = pin.Jlog3(error) @ error.T @ jw
+        self._y, self._jac, self._revision = y, full, kin.revision
+
+    def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
+        self._update(kin)
+        return self._y if self._all else self._y[self._rows]
+
+    def jacobian(self, kin: RobotKinematics) -> Vector:
+        self._update(kin)
+        return self._jac if self._all else self._jac[self._rows]
