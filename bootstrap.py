@@ -62,7 +62,7 @@ def ensure_environment() -> None:
         return
     say("installing dependencies (pinned by constraints.txt)")
     pip = [BIN / "python", "-m", "pip", "--disable-pip-version-check", "-q"]
-    run(*pip, "install", "-c", "constraints.txt", "-e", ".[dev]")
+    run(*pip, "install", "-c", "constraints.txt", "-e", ".[dev,bench]")
     STAMP.write_text(wanted)
 
 

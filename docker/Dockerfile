@@ -16,7 +16,8 @@ COPY --from=build /src/web /opt/taskbench/web
 ENV PATH=/opt/taskbench/bin:$PATH \
     TASKBENCH_HOST=0.0.0.0 \
     TASKBENCH_DATA_DIR=/data \
-    TASKBENCH_WEB_DIR=/opt/taskbench/web
+    TASKBENCH_WEB_DIR=/opt/taskbench/web \
+    NUMBA_CACHE_DIR=/data/numba-cache
 RUN mkdir /data && chown taskbench /data
 USER taskbench
 VOLUME /data

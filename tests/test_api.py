@@ -77,8 +77,12 @@ def test_stream_delivers_joint_pose_and_wrench_frames(client: TestClient) -> Non
 def test_stream_frames_follow_a_running_program(client: TestClient) -> None:
     run_id = client.post("/api/v1/runs", json=MOVE).json()["id"]
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
-        seen = [ws.receive_json()["run"] for _ in range(10)]
-    assert {"id": run_id, "status": "running"} in seen
+        frames = [ws.receive_json() for _ in range(10)]
+    running = [f for f in frames if f["run"] == {"id": run_id, "status": "running"}]
+    assert running
+    # the solve report shows how well each constraint is met
+    assert [c["name"] for c in running[-1]["constraints"]] == ["move_to"]
+    assert running[-1]["constraints"][0]["residual"] < 1e-6
     wait_final(client, run_id)
 
 

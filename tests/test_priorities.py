@@ -170,3 +170,27 @@ def test_cartesian_speed_limit_scales_the_whole_command(kin: RobotKinematics) ->
     assert np.linalg.norm(v) == pytest.approx(0.25)
     np.testing.assert_allclose(v / np.linalg.norm(v), [0.0, 0.6, 0.8], atol=1e-9)  # direction kept
     assert resolution.speed_scale == pytest.approx(0.25)
+
+
+def test_the_posture_yields_before_the_tasks_are_scaled(kin: RobotKinematics) -> None:
+    """A strong posture pull must not slow down the task: it is shortened first."""
+    profile, _ = robot("ur5" if kin.nq == 6 else "panda")
+    q = np.asarray(profile.home) + 0.4
+    kin.update(q)
+    world = FrameRegistry().resolve("world", TCP_FRAME)
+    move = Constraint(
+        "move",
+        PositionFeature(TCP_FRAME, world),
+        FeedforwardController(),
+        reference=[0.1, 0.0, 0.0],
+    )
+    limits = np.full(kin.nv, 1.0)
+    resolver = TaskSpaceResolver(
+        kin, limits, TCP_FRAME, 5.0, posture=np.asarray(profile.home), posture_gain=50.0
+    )
+    resolution = resolver.resolve_constraints([move], at_rest(q), 0.008)
+    assert np.all(np.abs(resolution.qd) <= limits + 1e-12)
+    np.testing.assert_allclose(
+        kin.jacobian(TCP_FRAME)[:3] @ resolution.qd, [0.1, 0.0, 0.0], atol=1e-9
+    )
+    assert resolution.joint_scale == 1.0

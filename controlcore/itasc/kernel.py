@@ -122,14 +122,14 @@ def resolve(
     tool_linear_jacobian: Arr,
     max_tool_speed: float,
     velocity_limits: Arr,
-) -> tuple[Arr, Arr, Arr, Arr, Arr, float, float, Arr]:
+) -> tuple[Arr, Arr, Arr, Arr, Arr, float, float, Arr, int]:
     """Solve, guard joints that would leave [lower, upper] within ``horizon`` (a guard level
     on top, re-solved until no new joint needs it), then scale uniformly for the tool speed
     and the joint velocity limits.
 
     Returns qd, the residuals of the levels and of the tasks before scaling, per-level smallest
     singular value and damping (guard level excluded), the speed and joint scale factors, and
-    the guarded joints as 0/1 flags."""
+    the guarded joints as 0/1 flags and their count."""
     nv = psi.shape[1]
     tasks_qd, null_posture, s_min, damp = solve_levels(
         psi, rate, weight, level_start, posture, use_posture, damping, eps, rank_tol
@@ -192,4 +192,5 @@ def resolve(
     if ratio > 1.0:
         joint_scale = 1.0 / ratio
         qd = qd * joint_scale
-    return qd, level_res, task_res, s_min, damp, speed_scale, joint_scale, guarded
+    n_guarded = int(guarded.sum())
+    return qd, level_res, task_res, s_min, damp, speed_scale, joint_scale, guarded, n_guarded

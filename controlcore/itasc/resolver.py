@@ -96,7 +96,7 @@ class TaskSpaceResolver:
         posture = self.posture_gain * (self.posture - q) if use_posture else self._zero  # type: ignore[operator]
         if not s.tasks and not use_posture:
             return Resolution(self._zero.copy(), SolveReport(), 1.0, 1.0, ())
-        qd, level_res, task_res, s_min, damping, speed, joint, guarded = kernel.resolve(
+        qd, level_res, task_res, s_min, damping, speed, joint, guarded, n = kernel.resolve(
             s.psi, s.rate, s.weight, s.level_start, s.task_start, posture, use_posture,
             self.solver.damping, self.solver.eps, RANK_TOL, q, self._lower, self._upper,
             self.limit_horizon, np.ascontiguousarray(self.kin.jacobian(self.tool_frame)[:3]),
@@ -104,8 +104,8 @@ class TaskSpaceResolver:
         )  # fmt: skip
         names = (
             ()
-            if not guarded.any()
-            else tuple(n for n, g in zip(self.kin.joint_names, guarded, strict=True) if g)
+            if n == 0
+            else tuple(name for name, g in zip(self.kin.joint_names, guarded, strict=True) if g)
         )
         return Resolution(
             qd, SolveReport(s, level_res, task_res, s_min, damping), joint, speed, names

@@ -135,6 +135,12 @@ def _starts(layout: tuple[tuple[int, int], ...]) -> tuple[NDArray[np.int64], NDA
 
 
 def stack(levels: Sequence[Sequence[Task]], nv: int) -> Stacked:
+    if len(levels) == 1 and len(levels[0]) == 1:  # the common case: one task
+        t = levels[0][0]
+        m = t.rate.shape[0]
+        if t.jacobian.shape == (m, nv) and t.weights.shape == (m,):
+            starts = _starts(((0, m),))
+            return Stacked(t.jacobian, t.rate, t.weights, starts[0], starts[1], (0,), ((0, t),))
     flat = tuple((i, t) for i, tasks in enumerate(levels) for t in tasks)
     for _, t in flat:
         m = t.rate.shape[0]

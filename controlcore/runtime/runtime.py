@@ -23,6 +23,7 @@ import pinocchio as pin
 from controlcore.errors import UnknownNameError
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
+from controlcore.itasc.task import Task
 from controlcore.robots.description import load_description
 from controlcore.robots.kinematics import TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
@@ -73,6 +74,7 @@ class Runtime:
             self.profile.max_tool_speed,
         )
         self.frames = FrameRegistry({"plate": plate_frame(self.cell_spec)})
+        self._warm_up()
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
         self.dt = self.profile.control_period
         self._commands: queue.SimpleQueue[_Start | _Stop] = queue.SimpleQueue()
@@ -84,6 +86,16 @@ class Runtime:
         self._seq = 0
         self._zero = np.zeros(self.kinematics.nv)
         self.last_resolution: Resolution | None = None  # of the last tick with an active run
+
+    def _warm_up(self) -> None:
+        """Load the compiled solver kernels now, so the first tick of a run does not wait."""
+        kin = self.kinematics
+        kin.update(np.asarray(self.profile.home, dtype=float))
+        jac = kin.jacobian(TCP_FRAME)
+        for rows in (jac, np.array(jac)):  # read-only (shared) and private Jacobians
+            task = Task.unweighted("warm-up", rows, np.zeros(6))
+            self.resolver.resolve([[task]], kin.lower * 0.0)
+            self.resolver.resolve([[task], [task]], kin.lower * 0.0)
 
     # --- called from any thread -------------------------------------------------------------
     def submit(self, program: Program) -> RunRecord:

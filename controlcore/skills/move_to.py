@@ -1,5 +1,5 @@
-"""Move to: drive the tool centre point to a pose, with a proportional controller on a
-position and an orientation constraint (both on the top priority)."""
+"""Move to: drive the tool centre point to a pose with a proportional controller on one pose
+constraint (position and orientation, top priority)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import pinocchio as pin
 
 from controlcore.controllers.proportional import ProportionalController
 from controlcore.itasc.constraint import Constraint
-from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
-from controlcore.itasc.features.position import PositionFeature
+from controlcore.itasc.features.orientation import rpy_matrix
+from controlcore.itasc.features.pose import PoseFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.limits import scale_twist
 from controlcore.robots.kinematics import TCP_FRAME
@@ -24,41 +24,37 @@ class MoveToSkill:
         self, program: MoveToProgram, frames: FrameRegistry | None = None, tool: str = TCP_FRAME
     ) -> None:
         self.program = program
-        world = (frames or FrameRegistry()).resolve("world", tool)
-        target = program.target
-        self.position = Constraint(
-            "move_to.position",
-            PositionFeature(tool, world),
-            ProportionalController(program.gain),
-            reference=np.asarray(target.position, dtype=float),
-        )
-        self.orientation_feature = OrientationFeature(
-            tool, world, rpy_matrix(*target.rpy) if target.rpy is not None else None
-        )
-        self.orientation = Constraint(
-            "move_to.orientation", self.orientation_feature, ProportionalController(program.gain)
-        )
         self.tool = tool
+        target = program.target
+        self.feature = PoseFeature(
+            tool,
+            (frames or FrameRegistry()).resolve("world", tool),
+            rpy_matrix(*target.rpy) if target.rpy is not None else None,
+        )
+        self.constraint = Constraint(
+            "move_to",
+            self.feature,
+            ProportionalController(program.gain),
+            reference=np.concatenate([np.asarray(target.position, dtype=float), np.zeros(3)]),
+        )
         self._inside_since: float | None = None
         self.position_error = math.inf  # [m]
         self.orientation_error = math.inf  # [rad]
 
     def enter(self, ctx: TickContext) -> None:
         if self.program.target.rpy is None:  # keep the orientation held at the start
-            self.orientation_feature.set_target(ctx.kinematics.placement(self.tool)[1])
-        for c in (self.position, self.orientation):
-            c.enter(ctx.kinematics)
+            self.feature.set_target(ctx.kinematics.placement(self.tool)[1])
+        self.constraint.enter(ctx.kinematics)
         self._inside_since = None
 
     def target_pose(self) -> pin.SE3:
-        return pin.SE3(self.orientation_feature.target, self.position.reference)
+        return pin.SE3(self.feature.target_rotation, self.constraint.reference[:3].copy())
 
     def tick(self, ctx: TickContext) -> TickResult:
-        kin, m = ctx.kinematics, ctx.measurement
-        p_task = self.position.task(kin, m, ctx.dt)
-        r_task = self.orientation.task(kin, m, ctx.dt)
-        self.position_error = _norm(self.position.error())
-        self.orientation_error = _norm(self.orientation.measured)
+        task = self.constraint.task(ctx.kinematics, ctx.measurement, ctx.dt)
+        error = self.constraint.error()
+        self.position_error = _norm(error[:3])
+        self.orientation_error = _norm(error[3:])
         tol = self.program.tolerance
         if self.position_error <= tol.position and self.orientation_error <= tol.orientation:
             if self._inside_since is None:
@@ -75,12 +71,10 @@ class MoveToSkill:
                 f"{self.position_error * 1e3:.1f} mm, orientation error "
                 f"{math.degrees(self.orientation_error):.2f} deg",
             )
-        twist = np.concatenate((p_task.rate, r_task.rate))
-        scale = scale_twist(twist, self.program.max_speed, self.program.max_angular_speed).scale
-        if scale < 1.0:
-            p_task = p_task._replace(rate=p_task.rate * scale)
-            r_task = r_task._replace(rate=r_task.rate * scale)
-        return TickResult(SkillStatus.RUNNING, ((p_task, r_task),))
+        limited = scale_twist(task.rate, self.program.max_speed, self.program.max_angular_speed)
+        if limited.scale < 1.0:
+            task = task._replace(rate=limited.value)
+        return TickResult(SkillStatus.RUNNING, ((task,),))
 
     def exit(self) -> None:
         self._inside_since = None

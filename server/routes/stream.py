@@ -8,6 +8,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Query, WebSocket, WebSocketDisconnect
 
+from controlcore.itasc.solver import SolveReport
 from controlcore.robots.kinematics import quat_wxyz
 from controlcore.runtime.telemetry import Sample
 from server.services import Services
@@ -15,7 +16,9 @@ from server.services import Services
 router = APIRouter(tags=["stream"])
 
 
-def frame(sample: Sample, run_id: str | None, run_status: str | None) -> str:
+def frame(
+    sample: Sample, run_id: str | None, run_status: str | None, report: SolveReport | None
+) -> str:
     return json.dumps(
         {
             "type": "sample",
@@ -29,6 +32,11 @@ def frame(sample: Sample, run_id: str | None, run_status: str | None) -> str:
             },
             "wrench": sample.wrench.tolist(),
             "limit_scale": sample.limit_scale,
+            "damping": sample.damping,
+            "constraints": [
+                {"name": t.name, "level": t.level, "residual": t.residual}
+                for t in (report.tasks if report is not None else ())
+            ],
             "run": None if run_id is None else {"id": run_id, "status": run_status},
         }
     )
@@ -53,7 +61,9 @@ async def stream(
                 last_seq = sample.seq
                 run_id = runtime.active_run_id
                 status = runtime.run(run_id).status.value if run_id is not None else None
-                await websocket.send_text(frame(sample, run_id, status))
+                resolution = runtime.last_resolution if run_id is not None else None
+                report = resolution.report if resolution is not None else None
+                await websocket.send_text(frame(sample, run_id, status, report))
             await asyncio.sleep(period)
     except WebSocketDisconnect:
         return

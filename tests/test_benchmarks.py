@@ -1,0 +1,44 @@
+"""The benchmarks run and report what they claim (timings are printed, never asserted)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def run(script: str, *args: str, tmp: Path) -> dict[str, object]:
+    out = tmp / "result.json"
+    subprocess.run(
+        [sys.executable, f"benchmarks/{script}", *args, "--json", str(out)],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    )  # fmt: skip
+    result: dict[str, object] = json.loads(out.read_text())
+    return result
+
+
+def test_itasc_vs_pink_writes_every_case_and_meets_the_top_priority_exactly(tmp_path: Path) -> None:
+    result = run("itasc_vs_pink.py", "--configs", "3", "--repeats", "1", tmp=tmp_path)
+    cases = result["cases"]
+    assert isinstance(cases, list)
+    assert {(c["robot"], c["case"]) for c in cases} == {
+        (r, k) for r in ("ur5", "panda") for k in ("pose", "levels")
+    }
+    for c in cases:
+        assert set(c) == {"robot", "case", "taskbench_us", "pink_us", "ratio",
+                          "taskbench_top_residual", "pink_top_residual"}  # fmt: skip
+        assert c["taskbench_top_residual"] < 1e-9
+    levels = [c for c in cases if c["case"] == "levels"]
+    assert all(c["pink_top_residual"] > 1e-6 for c in levels)  # weights cannot be strict
+
+
+def test_sim_speed_writes_every_robot(tmp_path: Path) -> None:
+    result = run("sim_speed.py", "--seconds", "0.5", tmp=tmp_path)
+    assert set(result) == {"realtime_factor", "tick_us_p99"}
+    for key in ("realtime_factor", "tick_us_p99"):
+        values = result[key]
+        assert isinstance(values, dict) and set(values) == {"ur5", "panda", "xarm7"}
+        assert all(v > 0 for v in values.values())
