@@ -7,13 +7,14 @@ import pinocchio as pin
 import pytest
 
 from controlcore.errors import RuntimeStateError, UnknownNameError
-from controlcore.itasc import EntryFrame, FrameRegistry, ObjectFrame
+from controlcore.itasc import EntryFrame, FrameRegistry, ObjectFrame, so3
 from controlcore.itasc.features import (
     AngularVelocityFeature,
     ForceFeature,
     JointPositionFeature,
     LinearVelocityFeature,
     OrientationFeature,
+    PoseFeature,
     PositionFeature,
     TorqueFeature,
     rpy_matrix,
@@ -196,3 +197,38 @@ def test_entry_frame_holds_the_pose_at_entry(kin: RobotKinematics) -> None:
     np.testing.assert_allclose(feature.value(kin, measurement(q)), 0.0, atol=1e-12)
     kin.update(q + 0.05)
     assert np.linalg.norm(feature.value(kin, measurement(q + 0.05))) > 1e-3
+
+
+@pytest.mark.parametrize("axes", [("x", "y", "z", "rx", "ry", "rz"), ("z", "rx")])
+def test_pose_jacobian(kin: RobotKinematics, axes: tuple[str, ...]) -> None:
+    feature = PoseFeature(TCP_FRAME, user_frame(), rpy_matrix(0.1, -0.7, 0.4), axes)
+    for q in configurations(kin):
+        numeric = numeric_jacobian(kin, lambda x: feature.value(kin, measurement(x)).copy(), q)
+        np.testing.assert_allclose(feature.jacobian(kin), numeric, atol=1e-5)
+
+
+def test_pose_feature_agrees_with_position_and_orientation(kin: RobotKinematics) -> None:
+    frame, target = user_frame(), rpy_matrix(0.1, -0.7, 0.4)
+    q = configurations(kin, 1)[0]
+    kin.update(q)
+    m = measurement(q)
+    pose = PoseFeature(TCP_FRAME, frame, target)
+    parts = (PositionFeature(TCP_FRAME, frame), OrientationFeature(TCP_FRAME, frame, target))
+    np.testing.assert_allclose(
+        pose.value(kin, m), np.concatenate([p.value(kin, m) for p in parts]), atol=1e-12
+    )
+    np.testing.assert_allclose(
+        pose.jacobian(kin), np.vstack([p.jacobian(kin) for p in parts]), atol=1e-12
+    )
+
+
+def test_rotation_log_and_its_jacobian_match_pinocchio() -> None:
+    rng = np.random.default_rng(5)
+    angles = np.concatenate([rng.uniform(0, np.pi - 1e-3, 200), 10.0 ** rng.uniform(-9, -3, 50),
+                             np.pi - 10.0 ** rng.uniform(-8, -3, 50)])  # fmt: skip
+    for angle in angles:
+        axis = rng.normal(size=3)
+        rotation = pin.exp3(axis / np.linalg.norm(axis) * angle)
+        np.testing.assert_allclose(so3.log3(rotation), pin.log3(rotation), atol=1e-7)
+        if angle < np.pi - 1e-2:  # Jlog3 is singular at pi
+            np.testing.assert_allclose(so3.jlog3(rotation), pin.Jlog3(rotation), atol=1e-8)

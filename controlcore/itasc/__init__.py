@@ -11,8 +11,8 @@ from controlcore.itasc.solver import (
     Solution,
     SolveReport,
     TaskReport,
-    TaskShapeError,
 )
+from controlcore.itasc.stacking import TaskShapeError
 from controlcore.itasc.task import Task
 
 __all__ = [

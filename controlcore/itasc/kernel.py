@@ -25,7 +25,13 @@ def damped_inverse(
     k = min(m, n)
     if k == 0:
         return np.zeros((n, m)), np.zeros((n, 0)), 0.0, 0.0
-    u, s, vt = np.linalg.svd(a, full_matrices=False)
+    if m == 1:  # one row: its SVD is its norm and direction
+        norm = math.sqrt(np.sum(a * a))
+        u = np.ones((1, 1))
+        s = np.array([norm])
+        vt = a / norm if norm > 0.0 else np.zeros((1, n))
+    else:
+        u, s, vt = np.linalg.svd(a, full_matrices=False)
     tol = rank_tol * max(1.0, s[0])
     lam2 = damping * damping
     gain = np.zeros(k)

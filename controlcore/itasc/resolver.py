@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 from controlcore.itasc import kernel
 from controlcore.itasc.constraint import Constraint
-from controlcore.itasc.solver import RANK_TOL, PrioritizedSolver, SolveReport, stack
+from controlcore.itasc.solver import RANK_TOL, PrioritizedSolver, SolveReport
 from controlcore.itasc.task import Task
 from controlcore.robots.kinematics import RobotKinematics
 from controlcore.sim.cell import Measurement
@@ -91,7 +91,7 @@ class TaskSpaceResolver:
         return self.resolve(group_by_priority(tasks), m.q)
 
     def resolve(self, levels: Sequence[Sequence[Task]], q: Vector) -> Resolution:
-        s = stack(levels, self.kin.nv)
+        s = self.solver.stacker.stack(levels)
         use_posture = self.posture is not None and self.posture_gain > 0.0
         posture = self.posture_gain * (self.posture - q) if use_posture else self._zero  # type: ignore[operator]
         if not s.tasks and not use_posture:

@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controlcore.itasc import kernel
+from controlcore.itasc.stacking import Stacked, Stacker
 from controlcore.itasc.task import Task
 
 Vector = NDArray[np.float64]
@@ -41,9 +42,11 @@ class LevelReport(NamedTuple):
 
 
 class SolveReport:
-    """Per level and per task residuals; the named tuples are built only when read."""
+    """Per level and per task residuals; the named tuples are built only when read (the
+    control tick reads just the top residual and the damping)."""
 
-    __slots__ = ("_damping", "_level_res", "_levels", "_s_min", "_stacked", "_task_res", "_tasks")
+    __slots__ = ("_damping", "_level_index", "_level_res", "_levels", "_names", "_s_min",
+                 "_task_res", "_tasks")  # fmt: skip
 
     def __init__(
         self,
@@ -54,7 +57,8 @@ class SolveReport:
         damping: Vector | None = None,
     ) -> None:
         empty = np.zeros(0)
-        self._stacked = stacked
+        self._level_index = stacked.level_index if stacked is not None else ()
+        self._names = tuple((i, t.name) for i, t in stacked.tasks) if stacked is not None else ()
         self._level_res = empty if level_residuals is None else level_residuals
         self._task_res = empty if task_residuals is None else task_residuals
         self._s_min = empty if s_min is None else s_min
@@ -74,20 +78,19 @@ class SolveReport:
     @property
     def levels(self) -> tuple[LevelReport, ...]:
         if self._levels is None:
-            index = self._stacked.level_index if self._stacked is not None else ()
             self._levels = tuple(
                 LevelReport(i, float(self._level_res[k]), float(self._s_min[k]),
                             float(self._damping[k]))
-                for k, i in enumerate(index)
+                for k, i in enumerate(self._level_index)
             )  # fmt: skip
         return self._levels
 
     @property
     def tasks(self) -> tuple[TaskReport, ...]:
         if self._tasks is None:
-            flat = self._stacked.tasks if self._stacked is not None else ()
             self._tasks = tuple(
-                TaskReport(t.name, i, float(self._task_res[k])) for k, (i, t) in enumerate(flat)
+                TaskReport(name, i, float(self._task_res[k]))
+                for k, (i, name) in enumerate(self._names)
             )
         return self._tasks
 
@@ -95,78 +98,6 @@ class SolveReport:
 class Solution(NamedTuple):
     qd: Vector  # shape (nv,) joint velocity [rad/s]
     report: SolveReport
-
-
-class TaskShapeError(ValueError):
-    """A task's Jacobian, rate and weights do not fit together or the robot."""
-
-
-class Stacked(NamedTuple):
-    """Tasks of all non-empty levels as one system, with the row where each level and task
-    starts, and the caller's index of each level."""
-
-    psi: Vector  # (M, nv)
-    rate: Vector  # (M,)
-    weight: Vector  # (M,)
-    level_start: NDArray[np.int64]  # (L + 1,)
-    task_start: NDArray[np.int64]  # (T + 1,)
-    level_index: tuple[int, ...]  # (L,)
-    tasks: tuple[tuple[int, Task], ...]  # (T,) with their level index
-
-
-_LAYOUTS: dict[tuple[tuple[int, int], ...], tuple[NDArray[np.int64], NDArray[np.int64]]] = {}
-
-
-def _starts(layout: tuple[tuple[int, int], ...]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
-    """First rows of every level and task for ``layout`` ((level, rows) per task), cached:
-    a program's task layout repeats tick after tick."""
-    cached = _LAYOUTS.get(layout)
-    if cached is None:
-        level_start, task_start, rows = [0], [0], 0
-        for k, (level, m) in enumerate(layout):
-            rows += m
-            task_start.append(rows)
-            if k + 1 == len(layout) or layout[k + 1][0] != level:
-                level_start.append(rows)
-        cached = (np.array(level_start, dtype=np.int64), np.array(task_start, dtype=np.int64))
-        if len(_LAYOUTS) < 4096:
-            _LAYOUTS[layout] = cached
-    return cached
-
-
-def stack(levels: Sequence[Sequence[Task]], nv: int) -> Stacked:
-    if len(levels) == 1 and len(levels[0]) == 1:  # the common case: one task
-        t = levels[0][0]
-        m = t.rate.shape[0]
-        if t.jacobian.shape == (m, nv) and t.weights.shape == (m,):
-            starts = _starts(((0, m),))
-            return Stacked(t.jacobian, t.rate, t.weights, starts[0], starts[1], (0,), ((0, t),))
-    flat = tuple((i, t) for i, tasks in enumerate(levels) for t in tasks)
-    for _, t in flat:
-        m = t.rate.shape[0]
-        if t.jacobian.shape != (m, nv) or t.weights.shape != (m,):
-            raise TaskShapeError(
-                f"task {t.name}: jacobian {t.jacobian.shape}, rate {t.rate.shape}, weights "
-                f"{t.weights.shape} do not agree (expected ({m}, {nv}), ({m},), ({m},))"
-            )
-    if not flat:
-        empty = np.zeros(0)
-        return Stacked(np.zeros((0, nv)), empty, empty, np.zeros(1, np.int64),
-                       np.zeros(1, np.int64), (), ())  # fmt: skip
-    level_start, task_start = _starts(tuple((i, t.rate.shape[0]) for i, t in flat))
-    level_index = tuple(i for i, tasks in enumerate(levels) if tasks)
-    if len(flat) == 1:
-        t = flat[0][1]
-        return Stacked(t.jacobian, t.rate, t.weights, level_start, task_start, level_index, flat)
-    return Stacked(
-        np.concatenate([t.jacobian for _, t in flat], axis=0),
-        np.concatenate([t.rate for _, t in flat]),
-        np.concatenate([t.weights for _, t in flat]),
-        level_start,
-        task_start,
-        level_index,
-        flat,
-    )
 
 
 def report(s: Stacked, qd: Vector, s_min: Vector, damping: Vector) -> SolveReport:
@@ -188,9 +119,10 @@ class PrioritizedSolver:
         self.damping = damping
         self.eps = eps
         self._no_posture = np.zeros(nv)
+        self.stacker = Stacker(nv)
 
     def solve(self, levels: Sequence[Sequence[Task]], posture: Vector | None = None) -> Solution:
-        s = stack(levels, self.nv)
+        s = self.stacker.stack(levels)
         if not s.tasks:
             qd = np.zeros(self.nv) if posture is None else np.asarray(posture, dtype=float)
             return Solution(qd, SolveReport())

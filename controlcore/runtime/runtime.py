@@ -21,6 +21,7 @@ import numpy as np
 import pinocchio as pin
 
 from controlcore.errors import UnknownNameError
+from controlcore.itasc.features.pose import PoseFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
 from controlcore.itasc.task import Task
@@ -91,6 +92,7 @@ class Runtime:
         """Load the compiled solver kernels now, so the first tick of a run does not wait."""
         kin = self.kinematics
         kin.update(np.asarray(self.profile.home, dtype=float))
+        PoseFeature(TCP_FRAME, self.frames.resolve("world", TCP_FRAME)).jacobian(kin)
         jac = kin.jacobian(TCP_FRAME)
         for rows in (jac, np.array(jac)):  # read-only (shared) and private Jacobians
             task = Task.unweighted("warm-up", rows, np.zeros(6))

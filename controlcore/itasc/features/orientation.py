@@ -13,6 +13,7 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
+from controlcore.itasc import so3
 from controlcore.itasc.features.base import Vector, select_axes
 from controlcore.itasc.frames import ObjectFrame
 from controlcore.robots.kinematics import RobotKinematics
@@ -66,7 +67,7 @@ class OrientationFeature:
         return self._error
 
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
-        y = pin.log3(self._error_rotation(kin))
+        y = so3.log3(self._error_rotation(kin))
         return y if self._all else y[self._rows]
 
     def jacobian(self, kin: RobotKinematics) -> Vector:
@@ -74,5 +75,5 @@ class OrientationFeature:
         omega = kin.jacobian(self.tool)[3:]  # shape (3, nv)
         if not self.frame.is_world:
             omega = self.frame.rotation_t @ omega
-        jac = pin.Jlog3(error) @ error.T @ omega
+        jac = so3.jlog3(error) @ error.T @ omega
         return jac if self._all else jac[self._rows]

@@ -10,8 +10,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-import pinocchio as pin
 
+from controlcore.itasc import so3
 from controlcore.itasc.features.base import Vector, select_axes
 from controlcore.itasc.frames import ObjectFrame
 from controlcore.robots.kinematics import RobotKinematics
@@ -53,27 +53,13 @@ class PoseFeature:
         """Value and Jacobian on all six axes, once per kinematics update."""
         if self._revision == kin.revision:
             return
-        frame = self.frame
         position, rotation = kin.placement(self.tool)
-        jac = kin.jacobian(self.tool)  # shape (6, nv), world-aligned
-        if frame.is_world:
-            p, r, jv, jw = position, rotation, jac[:3], jac[3:]
-        else:
-            rt = frame.rotation_t
-            p, r, jv, jw = (
-                rt @ (position - frame.position),
-                rt @ rotation,
-                rt @ jac[:3],
-                rt @ jac[3:],
-            )
-        error = r @ self._target_t
-        y = np.empty(6)
-        y[:3] = p
-        y[3:] = pin.log3(error)
-        full = np.empty((6, jac.shape[1]))
-        full[:3] = jv
-        full[3:] = pin.Jlog3(error) @ error.T @ jw
-        self._y, self._jac, self._revision = y, full, kin.revision
+        frame = self.frame
+        self._y, self._jac = so3.pose_feature(
+            position, rotation, kin.jacobian(self.tool), frame.rotation_t, frame.position,
+            self._target_t,
+        )  # fmt: skip
+        self._revision = kin.revision
 
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
         self._update(kin)
