@@ -63,6 +63,8 @@ def ensure_environment() -> None:
     say("installing dependencies (pinned by constraints.txt)")
     pip = [BIN / "python", "-m", "pip", "--disable-pip-version-check", "-q"]
     run(*pip, "install", "-c", "constraints.txt", "-e", ".[dev,bench]")
+    say("compiling the solver kernels (once; cached for every later start)")
+    run(BIN / "python", "-c", "from controlcore.runtime import Runtime; Runtime('ur5')")
     STAMP.write_text(wanted)
 
 
