@@ -16,6 +16,11 @@ from controlcore.errors import TaskbenchError
 from controlcore.robots.profile import available_profiles
 
 
+def _location(root: str, loc: tuple[int | str, ...]) -> str:
+    """``program.target.position.2`` from a pydantic error location."""
+    return ".".join([root, *map(str, loc)])
+
+
 def _serve(args: argparse.Namespace) -> int:
     import uvicorn
 
@@ -39,7 +44,8 @@ def _serve(args: argparse.Namespace) -> int:
         settings = Settings(**overrides)
     except ValidationError as exc:
         for error in exc.errors():
-            print(f"taskbench: {'.'.join(map(str, error['loc']))}: {error['msg']}", file=sys.stderr)
+            print(f"taskbench: {_location('setting', error['loc'])}: {error['msg']}",
+                  file=sys.stderr)  # fmt: skip
         return 2
     logging.basicConfig(
         level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s"
@@ -63,15 +69,13 @@ def _run(args: argparse.Namespace) -> int:
         runtime = Runtime(args.robot)
         record = runtime.submit(program)
         record = runtime.run_until_finished(record.id, max_time=program.timeout + 1.0)
-    except (OSError, yaml.YAMLError) as exc:
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as exc:
         print(f"taskbench: cannot read {args.program}: {exc}", file=sys.stderr)
         return 2
     except ValidationError as exc:
         for error in exc.errors():
-            print(
-                f"taskbench: program.{'.'.join(map(str, error['loc']))}: {error['msg']}",
-                file=sys.stderr,
-            )
+            print(f"taskbench: {_location('program', error['loc'])}: {error['msg']}",
+                  file=sys.stderr)  # fmt: skip
         return 2
     except TaskbenchError as exc:
         print(f"taskbench: {exc}", file=sys.stderr)

@@ -97,7 +97,10 @@ class ControlLoop:
             except Exception:  # keep the loop alive; the run is failed with the reason
                 self._errors += 1
                 log.exception("control tick failed")
-                self.runtime.fault("internal error in the control tick (see the server log)")
+                try:
+                    self.runtime.fault("internal error in the control tick (see the server log)")
+                except Exception:
+                    log.exception("failing the run after a tick error failed too")
             self._ticks_us.append((time.perf_counter() - now) * 1e6)
             self._ticks += 1
             next_deadline += period

@@ -133,6 +133,13 @@ def test_non_finite_numbers_are_rejected(client: TestClient) -> None:
     ]
 
 
+def test_stopping_an_ended_run_is_a_conflict(client: TestClient) -> None:
+    run_id = client.post("/api/v1/runs", json=MOVE).json()["id"]
+    wait_final(client, run_id)
+    response = client.post(f"/api/v1/runs/{run_id}/stop")
+    assert response.status_code == 409 and "already ended" in response.json()["detail"]
+
+
 def test_unknown_run_is_404(client: TestClient) -> None:
     assert client.get("/api/v1/runs/doesnotexist").status_code == 404
     assert client.post("/api/v1/runs/doesnotexist/stop").status_code == 404

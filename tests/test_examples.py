@@ -44,3 +44,14 @@ def test_headless_run_names_a_bad_field(tmp_path: Path) -> None:
     )  # fmt: skip
     assert out.returncode == 2
     assert "program.target.position.2" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_headless_run_rejects_a_binary_file(tmp_path: Path) -> None:
+    garbage = tmp_path / "program.yaml"
+    garbage.write_bytes(b"\xff\xfe\x00binary")
+    out = subprocess.run(
+        [sys.executable, "-m", "server.cli", "run", str(garbage)], cwd=ROOT, capture_output=True,
+        text=True,
+    )  # fmt: skip
+    assert out.returncode == 2
+    assert "cannot read" in out.stderr and "Traceback" not in out.stderr

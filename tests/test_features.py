@@ -193,6 +193,7 @@ def test_entry_frame_holds_the_pose_at_entry(kin: RobotKinematics) -> None:
         _ = frame.pose
     kin.update(q)
     feature = PositionFeature(TCP_FRAME, frame)
+    assert np.all(np.isnan(feature.value(kin, measurement(q))))  # not entered: no pose yet
     feature.enter(kin)
     np.testing.assert_allclose(feature.value(kin, measurement(q)), 0.0, atol=1e-12)
     kin.update(q + 0.05)

@@ -6,8 +6,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from controlcore.errors import ProgramError, UnknownNameError
-from controlcore.robots import TCP_FRAME
+from controlcore.errors import ProgramError, RuntimeStateError, UnknownNameError
+from controlcore.robots import TCP_FRAME, load_profile
 from controlcore.runtime import RunStatus, Runtime, TelemetryRing
 from controlcore.skills import MoveToProgram
 from tests.conftest import ROBOTS
@@ -38,17 +38,20 @@ def test_move_to_converges_to_the_target(runtime: Runtime) -> None:
     assert record.duration is not None and record.duration < 6.0
 
 
-def test_commanded_joint_velocities_stay_within_limits(runtime: Runtime) -> None:
-    start = runtime.telemetry.count
+@pytest.mark.parametrize("name", ROBOTS)
+def test_commanded_joint_velocities_stay_within_limits(name: str) -> None:
+    profile = load_profile(name)
+    slow = profile.model_copy(update={"joint_velocity_limits": [0.4] * len(profile.home)})
+    runtime = Runtime(slow)
     program = MoveToProgram.model_validate(
-        {"target": {"position": [0.3, -0.3, 0.35]}, "max_speed": 2.0, "gain": 8.0}
-    )
-    record = runtime.run_until_finished(runtime.submit(program).id, max_time=10.0)
+        {"target": {"position": [0.3, -0.3, 0.35]}, "max_speed": profile.max_tool_speed,
+         "gain": 8.0}
+    )  # fmt: skip
+    record = runtime.run_until_finished(runtime.submit(program).id, max_time=15.0)
     assert record.status is RunStatus.SUCCEEDED, record.reason
-    rows, _ = runtime.telemetry.since(start)
-    limits = np.asarray(runtime.profile.joint_velocity_limits)
-    assert np.all(np.abs(rows["qd_cmd"]) <= limits * (1 + 1e-9))
-    assert rows["limit_scale"].min() < 1.0  # the limit was active in this run
+    rows, _ = runtime.telemetry.since(0)
+    assert np.all(np.abs(rows["qd_cmd"]) <= 0.4 * (1 + 1e-9))
+    assert rows["limit_scale"].min() < 0.5  # the limit was active in this run
 
 
 def test_stop_ends_the_active_run(runtime: Runtime) -> None:
@@ -84,8 +87,22 @@ def test_unreachable_target_is_rejected_before_anything_moves(runtime: Runtime) 
     assert info.value.field == "program.target.position"
     assert "reach" in info.value.reason
     with pytest.raises(ProgramError, match="below the table"):
-        runtime.submit(MoveToProgram.model_validate({"target": {"position": [0.4, 0.0, -0.1]}}))
+        runtime.submit(MoveToProgram.model_validate({"target": {"position": [0.4, 0.3, -0.1]}}))
+    with pytest.raises(ProgramError, match="inside the plate"):
+        runtime.submit(MoveToProgram.model_validate({"target": {"position": [0.45, 0.0, 0.05]}}))
+    with pytest.raises(ProgramError, match="base axis"):
+        runtime.submit(MoveToProgram.model_validate({"target": {"position": [0.0, 0.05, 0.3]}}))
+    too_fast = {"target": TARGET, "max_speed": runtime.profile.max_tool_speed + 0.1}
+    with pytest.raises(ProgramError) as speed:
+        runtime.submit(MoveToProgram.model_validate(too_fast))
+    assert speed.value.field == "program.max_speed"
     assert len(runtime.runs()) == before
+
+
+def test_an_ended_run_cannot_be_stopped(runtime: Runtime) -> None:
+    record = runtime.run_until_finished(runtime.submit(move()).id, max_time=15.0)
+    with pytest.raises(RuntimeStateError, match="already ended"):
+        runtime.stop(record.id)
 
 
 def test_unknown_run_is_a_clear_error(runtime: Runtime) -> None:

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from controlcore.itasc import PrioritizedSolver, Task, TaskShapeError, scale_to_box, scale_twist
+from controlcore.itasc import PrioritizedSolver, Task, TaskShapeError, scale_twist
 
 
 def jacobian_planar(q: tuple[float, ...]) -> np.ndarray:
@@ -67,17 +67,17 @@ def test_task_shapes_must_agree() -> None:
         solver.solve([[Task.unweighted("wide", np.zeros((1, 4)), np.zeros(1))]])
 
 
-def test_joint_limit_scaling_is_uniform() -> None:
-    v = np.array([2.0, -1.0, 0.5])
-    scaled = scale_to_box(v, np.array([1.0, 1.0, 1.0]))
-    assert scaled.scale == pytest.approx(0.5)
-    np.testing.assert_allclose(scaled.value, v * 0.5)  # same direction
-    assert np.all(np.abs(scaled.value) <= 1.0 + 1e-12)
-    assert scale_to_box(v, np.array([3.0, 3.0, 3.0])).scale == 1.0
-
-
 def test_twist_speed_limit_caps_both_parts() -> None:
     twist = np.array([0.3, 0.4, 0.0, 0.0, 0.0, 0.1])  # |v| = 0.5 m/s
     scaled = scale_twist(twist, max_linear=0.25, max_angular=1.0)
     assert np.linalg.norm(scaled.value[:3]) == pytest.approx(0.25)
     np.testing.assert_allclose(scaled.value, twist * 0.5)
+
+
+def test_damping_is_reported_only_where_it_acts() -> None:
+    """A lower level with more rows than joints left over drops directions, not damps them."""
+    solver = PrioritizedSolver(3, damping=0.05, eps=0.05)
+    top = Task.unweighted("top", np.eye(3)[:2], np.array([0.1, 0.2]))
+    low = Task.unweighted("low", np.eye(3), np.array([0.0, 0.0, 0.3]))
+    levels = solver.solve([[top], [low]]).report.levels
+    assert [lv.damping for lv in levels] == [0.0, 0.0]

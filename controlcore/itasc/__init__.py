@@ -2,8 +2,7 @@
 
 from controlcore.itasc.constraint import Constraint
 from controlcore.itasc.frames import EntryFrame, FrameRegistry, ObjectFrame
-from controlcore.itasc.limits import Scaled, scale_to_box, scale_twist
-from controlcore.itasc.pinv import Inverse, invert
+from controlcore.itasc.limits import Scaled, scale_twist
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver, group_by_priority
 from controlcore.itasc.solver import (
     LevelReport,
@@ -19,7 +18,6 @@ __all__ = [
     "Constraint",
     "EntryFrame",
     "FrameRegistry",
-    "Inverse",
     "LevelReport",
     "ObjectFrame",
     "PrioritizedSolver",
@@ -32,7 +30,5 @@ __all__ = [
     "TaskShapeError",
     "TaskSpaceResolver",
     "group_by_priority",
-    "invert",
-    "scale_to_box",
     "scale_twist",
 ]

@@ -47,6 +47,12 @@ class EntryFrame(ObjectFrame):
         self.tool = tool
         self._entered = False
         super().__init__(f"entry({tool})")
+        # not a pose until entered: a feature read too early yields NaN, which the runtime
+        # turns into a fault instead of silently using the world frame
+        self.position = np.full(3, np.nan)
+        self.rotation = np.full((3, 3), np.nan)
+        self.rotation_t = self.rotation.copy()
+        self.is_world = False
 
     def enter(self, kin: RobotKinematics) -> None:
         position, rotation = kin.placement(self.tool)

@@ -20,7 +20,13 @@ def damped_inverse(
     a: Arr, damping: float, eps: float, rank_tol: float
 ) -> tuple[Arr, Arr, float, float]:
     """Damped inverse (n, m) and row-space basis (n, r) of ``a`` (m, n) from one SVD, the
-    smallest singular value and the largest damping applied (see ``pinv.Inverse``)."""
+    smallest singular value and the largest damping applied.
+
+    damped: ``V diag(s / (s^2 + lam_i^2)) U'`` with ``lam_i^2 = (1 - (s_i/eps)^2) lam^2`` for
+    ``s_i < eps`` (0 otherwise, so only directions near a singularity are damped; ``eps = inf``
+    damps all, the classic damped least squares); directions with ``s_i`` below
+    ``rank_tol * max(1, s_max)`` are dropped. basis: the kept right singular vectors ``V_r``;
+    ``V_r V_r'`` is the orthogonal projector onto the row space (idempotent)."""
     m, n = a.shape
     k = min(m, n)
     if k == 0:
@@ -44,9 +50,9 @@ def damped_inverse(
             d2 = (1.0 - (s[i] / eps) ** 2) * lam2
         else:
             d2 = 0.0
-        max_damp2 = max(max_damp2, d2)
-        if s[i] > tol:
+        if s[i] > tol:  # directions below the rank tolerance are dropped, not damped
             gain[i] = s[i] / (s[i] * s[i] + d2)
+            max_damp2 = max(max_damp2, d2)
             rank += 1
     v = np.ascontiguousarray(vt.T)
     damped = (v * gain) @ np.ascontiguousarray(u.T)

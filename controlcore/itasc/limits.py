@@ -1,4 +1,7 @@
-"""Limits applied to commands: uniform scaling keeps the direction of motion."""
+"""Speed limits on task rates: uniform scaling keeps the direction of motion.
+
+(The joint limits of the whole command are applied in ``kernel.resolve``.)
+"""
 
 from __future__ import annotations
 
@@ -15,14 +18,6 @@ Vector = NDArray[np.float64]
 class Scaled:
     value: Vector
     scale: float  # factor in (0, 1] applied to the whole vector; 1 = limit not active
-
-
-def scale_to_box(v: Vector, limits: Vector) -> Scaled:
-    """Scale ``v`` uniformly so that ``|v_i| <= limits_i`` for every i (never per element)."""
-    ratio = float((np.abs(v) / limits).max()) if v.size else 0.0
-    if ratio <= 1.0:
-        return Scaled(v, 1.0)
-    return Scaled(v / ratio, 1.0 / ratio)
 
 
 def scale_twist(twist: Vector, max_linear: float, max_angular: float) -> Scaled:

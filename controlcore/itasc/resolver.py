@@ -69,11 +69,20 @@ class TaskSpaceResolver:
         """velocity_limits: (nv,) [rad/s]; max_tool_speed [m/s]; limit_margin [rad] kept
         from every joint position limit; limit_horizon [s]: how far ahead the guard looks;
         posture: joint positions (nq,) pulled towards with ``posture_gain`` [1/s]."""
-        if limit_horizon <= 0.0 or max_tool_speed <= 0.0:
-            raise ValueError("limit_horizon and max_tool_speed must be > 0")
+        limits = np.asarray(velocity_limits, dtype=float)
+        if limits.shape != (kin.nv,) or not np.all(limits > 0.0):
+            raise ValueError(f"velocity_limits must be {kin.nv} positive values, got {limits}")
+        if posture is not None and np.shape(posture) != (kin.nq,):
+            raise ValueError(f"posture must have {kin.nq} joint positions, got {np.shape(posture)}")
+        for name, value in (("limit_horizon", limit_horizon), ("max_tool_speed", max_tool_speed)):
+            if not value > 0.0:
+                raise ValueError(f"{name} must be > 0, got {value}")
+        for name, value in (("limit_margin", limit_margin), ("posture_gain", posture_gain)):
+            if not value >= 0.0:
+                raise ValueError(f"{name} must be >= 0, got {value}")
         self.kin = kin
         self.solver = PrioritizedSolver(kin.nv, damping, eps)
-        self.velocity_limits = np.asarray(velocity_limits, dtype=float)
+        self.velocity_limits = limits
         self.tool_frame = tool_frame
         self.max_tool_speed = max_tool_speed
         self.limit_horizon = limit_horizon

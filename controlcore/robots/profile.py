@@ -9,7 +9,7 @@ dynamics of the joint velocity servos and the interface type.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import ClassVar, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -30,6 +30,16 @@ class ToolSpec(_Strict):
     radius: float = Field(0.015, gt=0.0, le=0.1, description="probe radius [m]")
     tip_radius: float = Field(0.01, gt=0.0, le=0.1, description="contact sphere radius [m]")
     mass: float = Field(0.4, gt=0.0, le=10.0, description="tool mass below the sensor [kg]")
+
+    # the probe cylinder carries this share of the mass, the tip sphere the rest
+    PROBE_MASS_FRACTION: ClassVar[float] = 0.9
+
+    def center_of_mass(self) -> list[float]:
+        """Centre of mass in sensor (flange) axes [m]: probe from the flange to the tip
+        sphere's centre, tip sphere at ``length - tip_radius``."""
+        probe = self.length - self.tip_radius
+        f = self.PROBE_MASS_FRACTION
+        return [0.0, 0.0, f * probe / 2.0 + (1.0 - f) * probe]
 
 
 class ServoSpec(_Strict):
@@ -71,6 +81,9 @@ class RobotProfile(_Strict):
     ft_sensor: FTSensorSpec
     max_tool_speed: float = Field(gt=0.0, le=3.0, description="Cartesian speed limit [m/s]")
     reach: float = Field(gt=0.0, description="radius of the reachable sphere around the base [m]")
+    min_radius: float = Field(
+        ge=0.0, description="targets closer than this to the base's vertical axis are refused [m]"
+    )
 
     @model_validator(mode="after")
     def _lengths_agree(self) -> RobotProfile:

@@ -9,6 +9,7 @@ benchmarks, batch runs) call :meth:`step` in a loop; the server paces it to wall
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 import queue
 import threading
@@ -20,21 +21,24 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from controlcore.errors import UnknownNameError
+from controlcore.errors import RuntimeStateError, UnknownNameError
 from controlcore.itasc.features.pose import PoseFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
 from controlcore.itasc.task import Task
 from controlcore.robots.description import load_description
-from controlcore.robots.kinematics import TCP_FRAME, RobotKinematics
+from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.runtime.telemetry import Sample, TelemetryRing
+from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, plate_frame
 from controlcore.skills.move_to import MoveToSkill
 from controlcore.skills.program import Program, check_program
 from controlcore.skills.skill import SkillStatus, TickContext
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -54,6 +58,10 @@ class _Active:
     record: RunRecord
     skill: MoveToSkill
     t0: float
+    resolution: Resolution | None = None  # of this run's last tick
+
+
+MAX_RUNS = 1000  # run records kept in memory
 
 
 class Runtime:
@@ -75,6 +83,7 @@ class Runtime:
             self.profile.max_tool_speed,
         )
         self.frames = FrameRegistry({"plate": plate_frame(self.cell_spec)})
+        self.tool_gravity = ToolGravity.of(self.profile.tool)  # skills see the contact wrench
         self._warm_up()
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
         self.dt = self.profile.control_period
@@ -86,7 +95,6 @@ class Runtime:
         self._measurement: Measurement = self.cell.reset(np.asarray(self.profile.home, dtype=float))
         self._seq = 0
         self._zero = np.zeros(self.kinematics.nv)
-        self.last_resolution: Resolution | None = None  # of the last tick with an active run
 
     def _warm_up(self) -> None:
         """Load the compiled solver kernels now, so the first tick of a run does not wait."""
@@ -115,9 +123,14 @@ class Runtime:
         return dataclasses.replace(record)
 
     def stop(self, run_id: str, reason: str = "stopped by request") -> None:
+        """Request a stop; it takes effect at the next tick. Raises RuntimeStateError for a
+        run that has already ended."""
         with self._lock:
-            if run_id not in self._runs:
+            record = self._runs.get(run_id)
+            if record is None:
                 raise UnknownNameError("run", run_id, list(self._runs)[-20:])
+            if record.status.final:
+                raise RuntimeStateError(f"run {run_id} has already ended ({record.status.value})")
         self._commands.put(_Stop(run_id, reason))
 
     def run(self, run_id: str) -> RunRecord:
@@ -134,6 +147,11 @@ class Runtime:
     def fault(self, reason: str) -> None:
         """Fail the active run with ``reason`` and command standstill (control thread only)."""
         self._finish(RunStatus.FAILED, reason)
+
+    def active_solve(self) -> tuple[str, Resolution | None] | None:
+        """Id and last resolution of the active run, read together (safe from any thread)."""
+        active = self._active
+        return None if active is None else (active.record.id, active.resolution)
 
     def active_target(self) -> pin.SE3 | None:
         """Target pose of the active move, if any (a copy; safe from any thread)."""
@@ -157,21 +175,23 @@ class Runtime:
         m = self._measurement
         kin = self.kinematics
         kin.update(m.q)
-        resolution = self._run_tick(m)
+        contact = self.tool_gravity.contact(m.wrench, kin.placement(SENSOR_FRAME)[1])
+        resolution = self._run_tick(m._replace(wrench=contact))
         if resolution is None:
             qd, scale, residual, damping = self._zero, 1.0, 0.0, 0.0
         else:
             qd, scale = resolution.qd, resolution.scale
             residual = resolution.report.top_residual
             damping = resolution.report.max_damping
+        q_true, deflection = self.cell.true_q(), self.cell.plate_deflection()
         self._measurement = self.cell.step(qd)
         tcp_position, tcp_rotation = kin.placement(TCP_FRAME)
         self._seq += 1
         self.telemetry.append(
             Sample(
                 self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
-                self.cell.true_q(), qd, tcp_position, tcp_rotation, m.wrench,
-                scale, residual, damping, self.cell.plate_deflection(),
+                q_true, qd, tcp_position, tcp_rotation, m.wrench,
+                scale, residual, damping, deflection,
             )
         )  # fmt: skip
 
@@ -202,7 +222,7 @@ class Runtime:
         if not math.isfinite(float(resolution.qd @ resolution.qd)):
             self._finish(RunStatus.FAILED, "solver produced a non-finite joint velocity")
             return None
-        self.last_resolution = resolution
+        active.resolution = resolution
         return resolution
 
     def _begin(self, start: _Start, m: Measurement) -> _Active | None:
@@ -210,10 +230,19 @@ class Runtime:
             record = self._runs[start.run_id]
             if record.status is not RunStatus.QUEUED:
                 return None
+        try:
+            skill = MoveToSkill(start.program, self.frames)
+            skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
+        except Exception as exc:  # a run that cannot start fails; the loop goes on
+            log.exception("run %s could not start", record.id)
+            with self._lock:
+                record.status = RunStatus.FAILED
+                record.reason = f"could not start: {exc}"
+                record.started_at = record.ended_at = m.t
+            return None
+        with self._lock:
             record.status = RunStatus.RUNNING
             record.started_at = m.t
-        skill = MoveToSkill(start.program, self.frames)
-        skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
         self._active = _Active(record, skill, m.t)
         return self._active
 
@@ -221,8 +250,12 @@ class Runtime:
         active = self._active
         if active is None:
             return
-        active.skill.exit()
+        self._active = None
         skill = active.skill
+        try:
+            skill.exit()
+        except Exception:  # the record is closed whatever the skill does
+            log.exception("exit of run %s failed", active.record.id)
         with self._lock:
             record = active.record
             record.status = status
@@ -231,7 +264,17 @@ class Runtime:
             if math.isfinite(skill.position_error):
                 record.position_error = skill.position_error
                 record.orientation_error = skill.orientation_error
-        self._active = None
+            self._forget_old_runs()
+
+    def _forget_old_runs(self) -> None:
+        """Keep at most ``MAX_RUNS`` records in memory, dropping the oldest finished ones
+        (caller holds the lock)."""
+        excess = len(self._runs) - MAX_RUNS
+        if excess <= 0:
+            return
+        finished = [rid for rid, r in self._runs.items() if r.status.final][:excess]
+        for rid in finished:
+            del self._runs[rid]
 
     def _apply_commands(self) -> None:
         if self._commands.empty():

@@ -21,7 +21,8 @@ class Sample(NamedTuple):
     tick_us: float  # compute time of the tick (without the wait of a paced loop) [us]
     q: Vector  # measured joint positions (nq,) [rad]
     qd: Vector  # measured joint velocities (nq,) [rad/s]
-    q_true: Vector  # simulator joint positions (nq,) [rad]
+    q_true: Vector  # simulator joint positions (nq,) at the start of this tick [rad]; the
+    # measured q is feedback_delay_cycles older, so the two differ while the arm moves
     qd_cmd: Vector  # commanded joint velocities (nq,) [rad/s]
     tcp_position: Vector  # (3,) [m], from the measured q
     tcp_rotation: Vector  # (3, 3) rotation matrix, world from tcp
@@ -29,7 +30,7 @@ class Sample(NamedTuple):
     limit_scale: float  # uniform scaling by the speed and joint velocity limits, 1 = inactive
     top_residual: float  # residual of the highest priority level (units of its tasks)
     damping: float  # largest damping the solver applied (0 away from singularities)
-    plate_deflection: float  # downward deflection of the plate from rest [m]
+    plate_deflection: float  # downward deflection of the plate from rest, with q_true [m]
 
 
 def _dtype(nq: int) -> np.dtype:

@@ -35,6 +35,8 @@ class Measurement(NamedTuple):
 
     ``wrench`` is the wrench acting on the tool from below the sensor (contact, tool gravity,
     tool inertia), in the sensor frame (= flange frame): [fx, fy, fz, mx, my, mz] [N, N m].
+    MuJoCo evaluates sensors before it integrates a step, so the wrench is one physics step
+    (1 ms) older than ``q`` and ``qd``: a sensor latency of 1 ms on every robot.
     """
 
     t: float  # sample time [s]

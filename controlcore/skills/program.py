@@ -7,7 +7,7 @@ program stays valid as a one-skill program.
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -21,9 +21,15 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
+Coordinate = Annotated[float, Field(ge=-10.0, le=10.0)]  # [m], a cell is not larger
+Angle = Annotated[float, Field(ge=-2 * math.pi, le=2 * math.pi)]  # [rad]
+
+
 class PoseTarget(_Model):
-    position: tuple[float, float, float] = Field(description="tool centre point in world [m]")
-    rpy: tuple[float, float, float] | None = Field(
+    position: tuple[Coordinate, Coordinate, Coordinate] = Field(
+        description="tool centre point in world [m]"
+    )
+    rpy: tuple[Angle, Angle, Angle] | None = Field(
         None,
         description="roll, pitch, yaw of the tool frame in world [rad] (fixed axes x-y-z); "
         "omitted: keep the orientation held at the start of the move",
@@ -56,18 +62,40 @@ def check_program(program: Program, profile: RobotProfile, cell: CellSpec) -> No
     Raises ProgramError naming the offending field.
     """
     p = np.asarray(program.target.position)
-    distance = float(np.linalg.norm(p))
+    distance = math.hypot(*p)
     if distance > profile.reach:
         raise ProgramError(
             "program.target.position",
             f"{distance:.3f} m from the robot base, beyond the {profile.display_name}'s reach "
             f"of {profile.reach:.3f} m",
         )
-    floor = cell.table.top_height + profile.tool.tip_radius
+    radius = math.hypot(p[0], p[1])
+    if radius < profile.min_radius:
+        raise ProgramError(
+            "program.target.position",
+            f"{radius:.3f} m from the robot's base axis, inside the "
+            f"{profile.min_radius:.3f} m the {profile.display_name} cannot reach around itself",
+        )
+    tip = profile.tool.tip_radius
+    floor = cell.table.top_height + tip
     if p[2] < floor:
         raise ProgramError(
             "program.target.position",
             f"z = {p[2]:.3f} m is below the table surface (lowest allowed {floor:.3f} m)",
         )
-    if program.target.rpy is not None and any(abs(a) > 2 * math.pi for a in program.target.rpy):
-        raise ProgramError("program.target.rpy", "angles must lie within [-2 pi, 2 pi] rad")
+    plate = cell.plate
+    over_plate = (
+        max(abs(p[0] - plate.center[0]), abs(p[1] - plate.center[1])) < plate.half_size + tip
+    )
+    if over_plate and p[2] < plate.top_height + tip:
+        raise ProgramError(
+            "program.target.position",
+            f"z = {p[2]:.3f} m is inside the plate (lowest allowed above it "
+            f"{plate.top_height + tip:.3f} m); pressing on it is a force task, not a move",
+        )
+    if program.max_speed > profile.max_tool_speed:
+        raise ProgramError(
+            "program.max_speed",
+            f"{program.max_speed} m/s exceeds the {profile.display_name}'s tool speed limit of "
+            f"{profile.max_tool_speed} m/s",
+        )

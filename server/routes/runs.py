@@ -6,7 +6,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Depends, HTTPException, status
 
-from controlcore.errors import ProgramError, UnknownNameError
+from controlcore.errors import ProgramError, RuntimeStateError, UnknownNameError
 from server.schemas import RunCreate, RunOut
 from server.services import Services, get_services
 
@@ -47,8 +47,12 @@ def get_run(run_id: str, services: ServicesDep) -> RunOut:
 
 @router.post("/{run_id}/stop", status_code=status.HTTP_202_ACCEPTED)
 def stop_run(run_id: str, services: ServicesDep) -> RunOut:
+    """Request a stop: it takes effect at the next control tick, so the returned record may
+    still show the state before the stop. 409 if the run has already ended."""
     try:
         services.runtime.stop(run_id)
         return RunOut.of(services.runtime.run(run_id))
     except UnknownNameError as exc:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}") from exc
+    except RuntimeStateError as exc:
+        raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from exc

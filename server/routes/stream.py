@@ -59,9 +59,10 @@ async def stream(
             sample = runtime.telemetry.latest()
             if sample is not None and sample.seq != last_seq:
                 last_seq = sample.seq
-                run_id = runtime.active_run_id
+                solve = runtime.active_solve()  # run id and its own last solve, together
+                run_id = solve[0] if solve is not None else None
                 status = runtime.run(run_id).status.value if run_id is not None else None
-                resolution = runtime.last_resolution if run_id is not None else None
+                resolution = solve[1] if solve is not None else None
                 report = resolution.report if resolution is not None else None
                 await websocket.send_text(frame(sample, run_id, status, report))
             await asyncio.sleep(period)

@@ -56,6 +56,7 @@ class OrientationFeature:
 
     def enter(self, kin: RobotKinematics) -> None:
         self.frame.enter(kin)
+        self._revision = -1
 
     def _error_rotation(self, kin: RobotKinematics) -> Vector:
         if self._revision != kin.revision:

@@ -18,3 +18,4 @@ servo:
 ft_sensor: {range_force: 120.0, range_torque: 10.0, noise_force: 0.03, noise_torque: 0.002}
 max_tool_speed: 1.0
 reach: 0.85
+min_radius: 0.15

@@ -18,3 +18,4 @@ servo:
 ft_sensor: {range_force: 200.0, range_torque: 15.0, noise_force: 1.5, noise_torque: 0.05}
 max_tool_speed: 1.0
 reach: 0.7
+min_radius: 0.15

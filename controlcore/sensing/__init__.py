@@ -1,0 +1,5 @@
+"""F/T signal processing between the sensor and the constraints."""
+
+from controlcore.sensing.tool_gravity import GRAVITY, ToolGravity
+
+__all__ = ["GRAVITY", "ToolGravity"]
