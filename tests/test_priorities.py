@@ -13,7 +13,7 @@ from controlcore.itasc.features import (
     PoseFeature,
     PositionFeature,
 )
-from controlcore.robots import TCP_FRAME, RobotKinematics
+from controlcore.robots import TCP_FRAME, RobotDescription, RobotKinematics
 from controlcore.sim import Measurement
 from tests.conftest import robot
 
@@ -199,32 +199,47 @@ def test_the_posture_yields_before_the_tasks_are_scaled(kin: RobotKinematics) ->
     assert resolution.joint_scale == 1.0
 
 
+PLANAR_3R = """<robot name="planar3r">
+  <link name="base"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+    <axis xyz="0 0 1"/><limit lower="-10" upper="10" effort="1" velocity="100"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="1 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-10" upper="10" effort="1" velocity="100"/></joint>
+  <joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/><origin xyz="1 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-10" upper="10" effort="1" velocity="100"/></joint>
+  <joint name="tip_joint" type="fixed"><parent link="l3"/><child link="tip"/>
+    <origin xyz="1 0 0"/></joint>
+</robot>"""
+
+
+def planar_3r() -> RobotKinematics:
+    """The unit-link planar arm of SPEC section 1 as a real Pinocchio model."""
+    profile = robot("ur5")[0].model_copy(
+        update={"name": "planar3r", "flange_frame": "tip", "home": [0.0] * 3,
+                "joint_velocity_limits": [100.0] * 3,
+                "tool": robot("ur5")[0].tool.model_copy(update={"length": 1e-9})}
+    )  # fmt: skip
+    return RobotKinematics(RobotDescription("planar3r", PLANAR_3R, ("base", "tip")), profile)
+
+
 def test_the_hand_computed_cases_hold_through_the_resolver() -> None:
     """The runtime's path (resolver with its limits) gives SPEC section 1's numbers when no
     limit is active."""
     from tests.test_solver import jacobian_planar
 
-    class Planar:  # the resolver's view of a robot: joints, limits, tool Jacobian
-        nv = nq = 3
-        lower, upper = np.full(3, -10.0), np.full(3, 10.0)
-        joint_names = ("j1", "j2", "j3")
-
-        def jacobian(self, frame: str) -> np.ndarray:
-            return np.zeros((6, 3))
-
-    resolver = TaskSpaceResolver(Planar(), np.full(3, 100.0), "tip", 10.0, damping=0.0)  # type: ignore[arg-type]
-    jac = jacobian_planar((0.3, 0.6, 0.9))
+    kin = planar_3r()
+    q = np.array([0.3, 0.6, 0.9])
+    kin.update(q)
+    jac = jacobian_planar(tuple(q))
+    np.testing.assert_allclose(kin.jacobian(TCP_FRAME)[:2], jac, atol=1e-12)  # the same arm
+    resolver = TaskSpaceResolver(kin, np.full(3, 100.0), TCP_FRAME, 10.0, damping=0.0)
     joints = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-    tasks = [
-        [Task.unweighted("pos", jac, np.array([0.1, -0.2]))],
-        [Task.unweighted("j", joints, np.full(2, 0.2))],
-    ]
-    qd = resolver.resolve(tasks, np.zeros(3)).qd
+    position = [Task.unweighted("pos", jac, np.array([0.1, -0.2]))]
+    qd = resolver.resolve([position, [Task.unweighted("j", joints, np.full(2, 0.2))]], q).qd
     np.testing.assert_allclose(qd, [-0.161977, 0.090590, 0.075274], atol=1e-6)
-    tasks[1] = [Task.unweighted("orientation", np.ones((1, 3)), np.array([0.5]))]
-    np.testing.assert_allclose(
-        resolver.resolve(tasks, np.zeros(3)).qd, [0.526278, -1.474094, 1.447816], atol=1e-6
-    )
+    orientation = [Task.unweighted("orientation", np.ones((1, 3)), np.array([0.5]))]
+    qd = resolver.resolve([position, orientation], q).qd
+    np.testing.assert_allclose(qd, [0.526278, -1.474094, 1.447816], atol=1e-6)
 
 
 def test_resolver_settings_are_checked(kin: RobotKinematics) -> None:

@@ -51,7 +51,7 @@ class RobotKinematics:
                 f"profile {profile.name}: home has {len(profile.home)} joints, "
                 f"the URDF has {self.model.nq}"
             )
-        flange = self.model.getFrameId(profile.flange_frame)
+        flange = self.model.getFrameId(profile.flange_frame, pin.FrameType.BODY)  # the link
         if flange >= len(self.model.frames):
             raise UnknownNameError("flange frame", profile.flange_frame, self.frame_names())
         flange_frame = self.model.frames[flange]

@@ -101,6 +101,7 @@ class Runtime:
         kin = self.kinematics
         kin.update(np.asarray(self.profile.home, dtype=float))
         PoseFeature(TCP_FRAME, self.frames.resolve("world", TCP_FRAME)).jacobian(kin)
+        self.tool_gravity.contact(np.zeros(6), np.eye(3))
         jac = kin.jacobian(TCP_FRAME)
         for rows in (jac, np.array(jac)):  # read-only (shared) and private Jacobians
             task = Task.unweighted("warm-up", rows, np.zeros(6))

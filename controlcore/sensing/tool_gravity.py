@@ -8,6 +8,7 @@ centre of mass known, the weight is computed for the sensor's current orientatio
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from controlcore.robots.profile import ToolSpec
@@ -32,14 +33,22 @@ class ToolGravity:
     def wrench(self, sensor_rotation: Vector) -> Vector:
         """The weight's wrench on the tool in sensor axes (6,), for the sensor orientation
         ``sensor_rotation`` (3, 3, world from sensor)."""
-        force = sensor_rotation.T @ (self.mass * GRAVITY)
-        c = self.center_of_mass
-        moment = np.array(
-            [c[1] * force[2] - c[2] * force[1], c[2] * force[0] - c[0] * force[2],
-             c[0] * force[1] - c[1] * force[0]]
-        )  # fmt: skip
-        return np.concatenate([force, moment])
+        return _weight(sensor_rotation, self.mass * GRAVITY, self.center_of_mass)
 
     def contact(self, wrench: Vector, sensor_rotation: Vector) -> Vector:
         """Raw sensor wrench (6,) -> the wrench from contact alone (6,), sensor axes."""
-        return wrench - self.wrench(sensor_rotation)
+        return wrench - _weight(sensor_rotation, self.mass * GRAVITY, self.center_of_mass)
+
+
+@njit(cache=True)
+def _weight(rotation: Vector, weight: Vector, c: Vector) -> Vector:
+    """[R' w; c x R' w]: a force w (world) acting at c (sensor axes), in sensor axes."""
+    out = np.empty(6)
+    for i in range(3):
+        out[i] = (
+            rotation[0, i] * weight[0] + rotation[1, i] * weight[1] + rotation[2, i] * weight[2]
+        )
+    out[3] = c[1] * out[2] - c[2] * out[1]
+    out[4] = c[2] * out[0] - c[0] * out[2]
+    out[5] = c[0] * out[1] - c[1] * out[0]
+    return out
