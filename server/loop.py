@@ -6,17 +6,21 @@ import logging
 import threading
 import time
 from collections import deque
-from dataclasses import dataclass
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict
 
 from controlcore.runtime.runtime import Runtime
 
 log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
-class LoopStats:
+class LoopStats(BaseModel):
+    """Timing of the paced control loop over the last ``window`` ticks."""
+
+    model_config = ConfigDict(frozen=True)
+
+    running: bool
     ticks: int
     period_target_ms: float
     period_p50_ms: float
@@ -66,6 +70,7 @@ class ControlLoop:
         if periods.size == 0:
             periods = np.zeros(1)
         return LoopStats(
+            running=self.running,
             ticks=self._ticks,
             period_target_ms=self.period * 1e3,
             period_p50_ms=float(np.percentile(periods, 50)),

@@ -6,6 +6,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.skills.program import Program
+from server.loop import LoopStats
 
 
 class RunCreate(BaseModel):
@@ -49,24 +50,12 @@ class Health(BaseModel):
     version: str
 
 
-class LoopOut(BaseModel):
-    running: bool
-    ticks: int
-    period_target_ms: float
-    period_p50_ms: float
-    period_p99_ms: float
-    period_max_ms: float
-    tick_p99_us: float
-    overruns: int
-    errors: int
-
-
 class Status(BaseModel):
     robot: str
     robot_name: str
     control_rate_hz: float
     realtime_factor: float
     sim_time: float = Field(description="[s]")
-    loop: LoopOut
+    loop: LoopStats
     current_run: str | None
     viewer_url: str | None

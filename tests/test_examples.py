@@ -35,13 +35,17 @@ def test_headless_run_of_a_library_program() -> None:
     assert record["status"] == "succeeded" and record["position_error_m"] < 1e-3
 
 
+def headless(program: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "server.cli", "run", str(program)], cwd=ROOT, capture_output=True,
+        text=True,
+    )  # fmt: skip
+
+
 def test_headless_run_names_a_bad_field(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("kind: move_to\ntarget: {position: [0.4, 0.0]}\n")
-    out = subprocess.run(
-        [sys.executable, "-m", "server.cli", "run", str(bad)], cwd=ROOT, capture_output=True,
-        text=True,
-    )  # fmt: skip
+    out = headless(bad)
     assert out.returncode == 2
     assert "program.target.position.2" in out.stderr and "Traceback" not in out.stderr
 
@@ -49,9 +53,6 @@ def test_headless_run_names_a_bad_field(tmp_path: Path) -> None:
 def test_headless_run_rejects_a_binary_file(tmp_path: Path) -> None:
     garbage = tmp_path / "program.yaml"
     garbage.write_bytes(b"\xff\xfe\x00binary")
-    out = subprocess.run(
-        [sys.executable, "-m", "server.cli", "run", str(garbage)], cwd=ROOT, capture_output=True,
-        text=True,
-    )  # fmt: skip
+    out = headless(garbage)
     assert out.returncode == 2
     assert "cannot read" in out.stderr and "Traceback" not in out.stderr

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import dataclasses
 from typing import Annotated
 
 from fastapi import APIRouter, Depends
 
 import controlcore
-from server.schemas import Health, LoopOut, Status
+from server.schemas import Health, Status
 from server.services import Services, get_services
 
 router = APIRouter(tags=["system"])
@@ -28,7 +27,7 @@ def status(services: Annotated[Services, Depends(get_services)]) -> Status:
         control_rate_hz=runtime.profile.control_rate_hz,
         realtime_factor=services.settings.realtime_factor,
         sim_time=runtime.time,
-        loop=LoopOut(running=loop.running, **dataclasses.asdict(loop.stats())),
+        loop=loop.stats(),
         current_run=runtime.active_run_id,
         viewer_url=services.viewer.url if services.viewer is not None else None,
     )

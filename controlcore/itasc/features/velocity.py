@@ -6,10 +6,7 @@ rotated into the object frame, so a constraint's rate is the wanted velocity its
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
-from controlcore.itasc.features.base import Vector, select_axes
-from controlcore.itasc.frames import ObjectFrame
+from controlcore.itasc.features.base import FrameAxisFeature, Vector
 from controlcore.robots.kinematics import RobotKinematics
 from controlcore.sim.cell import Measurement
 
@@ -17,35 +14,18 @@ LINEAR_AXES = ("vx", "vy", "vz")
 ANGULAR_AXES = ("wx", "wy", "wz")
 
 
-class _FrameVelocity:
-    unit = ""
-    _block = slice(0, 3)
-    _known: tuple[str, ...] = ()
-
-    def __init__(self, tool: str, frame: ObjectFrame, axes: Sequence[str] | None = None) -> None:
-        self.tool = tool
-        self.frame = frame
-        self.axes, self._rows = select_axes(axes or self._known, self._known, type(self).__name__)
-        self._all = self.axes == self._known
-
-    def enter(self, kin: RobotKinematics) -> None:
-        self.frame.enter(kin)
-
+class _FrameVelocity(FrameAxisFeature):
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
         return self.jacobian(kin) @ m.qd
-
-    def jacobian(self, kin: RobotKinematics) -> Vector:
-        jac = self.frame.rotation_t @ kin.jacobian(self.tool)[self._block]  # shape (3, nv)
-        return jac if self._all else jac[self._rows]
 
 
 class LinearVelocityFeature(_FrameVelocity):
     unit = "m/s"
-    _block = slice(0, 3)
-    _known = LINEAR_AXES
+    known_axes = LINEAR_AXES
+    block = slice(0, 3)
 
 
 class AngularVelocityFeature(_FrameVelocity):
     unit = "rad/s"
-    _block = slice(3, 6)
-    _known = ANGULAR_AXES
+    known_axes = ANGULAR_AXES
+    block = slice(3, 6)

@@ -9,12 +9,9 @@ force.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 import numpy as np
 
-from controlcore.itasc.features.base import Vector, select_axes
-from controlcore.itasc.frames import ObjectFrame
+from controlcore.itasc.features.base import FrameAxisFeature, Vector
 from controlcore.robots.kinematics import SENSOR_FRAME, RobotKinematics
 from controlcore.sim.cell import Measurement
 
@@ -44,49 +41,19 @@ def moment_on_environment(kin: RobotKinematics, m: Measurement, tool: str) -> Ve
     return -(sensor_rotation @ m.wrench[3:]) + cross(sensor_position - tool_position, force)
 
 
-class _Wrench:
-    unit = ""
-    _known: tuple[str, ...] = ()
-    _block = slice(0, 3)
-
-    def __init__(self, tool: str, frame: ObjectFrame, axes: Sequence[str] | None = None) -> None:
-        self.tool = tool
-        self.frame = frame
-        self.axes, self._rows = select_axes(axes or self._known, self._known, type(self).__name__)
-        self._all = self.axes == self._known
-
-    def enter(self, kin: RobotKinematics) -> None:
-        self.frame.enter(kin)
-
-    def _world(self, kin: RobotKinematics, m: Measurement) -> Vector:
-        raise NotImplementedError
+class ForceFeature(FrameAxisFeature):
+    unit = "N"
+    known_axes = FORCE_AXES
+    block = slice(0, 3)
 
     def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
-        y = self._world(kin, m)
-        if not self.frame.is_world:
-            y = self.frame.rotation_t @ y
-        return y if self._all else y[self._rows]
-
-    def jacobian(self, kin: RobotKinematics) -> Vector:
-        jac = kin.jacobian(self.tool)[self._block]
-        if not self.frame.is_world:
-            jac = self.frame.rotation_t @ jac
-        return jac if self._all else jac[self._rows]
+        return self.select(force_on_environment(kin, m))
 
 
-class ForceFeature(_Wrench):
-    unit = "N"
-    _known = FORCE_AXES
-    _block = slice(0, 3)
-
-    def _world(self, kin: RobotKinematics, m: Measurement) -> Vector:
-        return force_on_environment(kin, m)
-
-
-class TorqueFeature(_Wrench):
+class TorqueFeature(FrameAxisFeature):
     unit = "N m"
-    _known = TORQUE_AXES
-    _block = slice(3, 6)
+    known_axes = TORQUE_AXES
+    block = slice(3, 6)
 
-    def _world(self, kin: RobotKinematics, m: Measurement) -> Vector:
-        return moment_on_environment(kin, m, self.tool)
+    def value(self, kin: RobotKinematics, m: Measurement) -> Vector:
+        return self.select(moment_on_environment(kin, m, self.tool))
