@@ -28,6 +28,13 @@ def at_rest(q: np.ndarray, wrench: np.ndarray | None = None) -> Measurement:
     return Measurement(0.0, q, np.zeros_like(q), np.zeros(6) if wrench is None else wrench)
 
 
+def world_velocity(name: str, velocity: list[float], priority: int = 0) -> Constraint:
+    """The tcp moving with ``velocity`` [m/s] in world axes."""
+    world = FrameRegistry().resolve("world", TCP_FRAME)
+    feature = PositionFeature(TCP_FRAME, world)
+    return Constraint(name, feature, FeedforwardController(), reference=velocity, priority=priority)
+
+
 def test_a_lower_level_never_changes_the_higher_levels_rate(kin: RobotKinematics) -> None:
     rng = np.random.default_rng(7)
     solver = PrioritizedSolver(kin.nv)
@@ -103,13 +110,7 @@ def test_posture_acts_only_in_the_last_null_space(kin: RobotKinematics) -> None:
     profile, _ = robot("ur5" if kin.nq == 6 else "panda")
     q = np.asarray(profile.home) + 0.1
     kin.update(q)
-    world = FrameRegistry().resolve("world", TCP_FRAME)
-    move = Constraint(
-        "move",
-        PositionFeature(TCP_FRAME, world),
-        FeedforwardController(),
-        reference=[0.05, 0.0, 0.0],
-    )
+    move = world_velocity("move", [0.05, 0.0, 0.0])
     base = TaskSpaceResolver(kin, np.full(kin.nv, 10.0), TCP_FRAME, 1.0)
     posture = TaskSpaceResolver(
         kin,
@@ -160,13 +161,7 @@ def test_cartesian_speed_limit_scales_the_whole_command(kin: RobotKinematics) ->
     profile, _ = robot("ur5" if kin.nq == 6 else "panda")
     q = np.asarray(profile.home)
     kin.update(q)
-    world = FrameRegistry().resolve("world", TCP_FRAME)
-    fast = Constraint(
-        "fast",
-        PositionFeature(TCP_FRAME, world),
-        FeedforwardController(),
-        reference=[0.0, 0.6, 0.8],
-    )
+    fast = world_velocity("fast", [0.0, 0.6, 0.8])
     resolver = TaskSpaceResolver(kin, np.full(kin.nv, 100.0), TCP_FRAME, 0.25)
     resolution = resolver.resolve_constraints([fast], at_rest(q), 0.008)
     v = kin.jacobian(TCP_FRAME)[:3] @ resolution.qd
@@ -180,13 +175,7 @@ def test_the_posture_yields_before_the_tasks_are_scaled(kin: RobotKinematics) ->
     profile, _ = robot("ur5" if kin.nq == 6 else "panda")
     q = np.asarray(profile.home) + 0.4
     kin.update(q)
-    world = FrameRegistry().resolve("world", TCP_FRAME)
-    move = Constraint(
-        "move",
-        PositionFeature(TCP_FRAME, world),
-        FeedforwardController(),
-        reference=[0.1, 0.0, 0.0],
-    )
+    move = world_velocity("move", [0.1, 0.0, 0.0])
     limits = np.full(kin.nv, 1.0)
     resolver = TaskSpaceResolver(
         kin, limits, TCP_FRAME, 5.0, posture=np.asarray(profile.home), posture_gain=50.0
