@@ -10,6 +10,8 @@ from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 
+from controlcore.skills.program import PROGRAM_KINDS
+
 
 def _finite(value: Any) -> Any:
     """Replace NaN and infinities (not representable in JSON) by their names."""
@@ -22,8 +24,17 @@ def _finite(value: Any) -> Any:
     return value
 
 
+def _untagged(loc: list[Any]) -> list[Any]:
+    """Drop the union tag pydantic puts after ``program`` (``body.program.move_to.x``), so a
+    location names the field as the client wrote it."""
+    if len(loc) > 2 and loc[:2] == ["body", "program"] and loc[2] in PROGRAM_KINDS:
+        return [*loc[:2], *loc[3:]]
+    return loc
+
+
 async def validation_error(_: Request, exc: Exception) -> JSONResponse:
     errors = exc.errors() if isinstance(exc, RequestValidationError) else []
+    errors = [{**e, "loc": _untagged(list(e.get("loc", ())))} for e in errors]
     detail = _finite(jsonable_encoder(errors, custom_encoder={Exception: str}))
     return JSONResponse({"detail": detail}, status_code=status.HTTP_422_UNPROCESSABLE_CONTENT)
 

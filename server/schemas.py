@@ -12,7 +12,10 @@ from server.loop import LoopStats
 class RunCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    program: Program = Field(description="the program to run (today: one move_to)")
+    program: Program = Field(
+        description="a program built from skills (kind 'program') or a quick move of the tool "
+        "to a pose (kind 'move_to')"
+    )
 
 
 class RunOut(BaseModel):
@@ -27,6 +30,7 @@ class RunOut(BaseModel):
     reason: str
     position_error: float | None = Field(description="at the end [m]")
     orientation_error: float | None = Field(description="at the end [rad]")
+    events: list[dict[str, object]] = Field(description="events of the program, in order")
 
     @staticmethod
     def of(record: RunRecord) -> RunOut:
@@ -42,6 +46,7 @@ class RunOut(BaseModel):
             reason=record.reason,
             position_error=record.position_error,
             orientation_error=record.orientation_error,
+            events=list(record.events),
         )
 
 

@@ -32,6 +32,7 @@ class RunRecord:
     reason: str = ""
     position_error: float | None = None  # at the end [m]
     orientation_error: float | None = None  # at the end [rad]
+    events: list[dict[str, Any]] = field(default_factory=list)  # {t, path, event} in order
 
     @property
     def duration(self) -> float | None:

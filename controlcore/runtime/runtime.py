@@ -34,8 +34,12 @@ from controlcore.runtime.telemetry import Sample, TelemetryRing
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, plate_frame
+from controlcore.skills.document import ProgramDocument
+from controlcore.skills.executor import ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
-from controlcore.skills.program import Program, check_program
+from controlcore.skills.plan import ProgramPlan, plan_program
+from controlcore.skills.program import MoveToProgram, check_program
+from controlcore.skills.prototypes import SkillLibrary
 from controlcore.skills.skill import SkillStatus, TickContext
 
 log = logging.getLogger(__name__)
@@ -44,7 +48,12 @@ log = logging.getLogger(__name__)
 @dataclass(frozen=True)
 class _Start:
     run_id: str
-    program: Program
+    program: MoveToProgram | ProgramPlan
+
+
+@dataclass(frozen=True)
+class _Signal:
+    event: str
 
 
 @dataclass(frozen=True)
@@ -56,7 +65,7 @@ class _Stop:
 @dataclass
 class _Active:
     record: RunRecord
-    skill: MoveToSkill
+    skill: MoveToSkill | ProgramExecutor
     t0: float
     resolution: Resolution | None = None  # of this run's last tick
 
@@ -70,6 +79,7 @@ class Runtime:
         profile: RobotProfile | str,
         cell: CellSpec | None = None,
         telemetry_capacity: int = 8192,
+        library: SkillLibrary | None = None,
     ) -> None:
         self.profile = load_profile(profile) if isinstance(profile, str) else profile
         self.description = load_description(self.profile)
@@ -83,11 +93,12 @@ class Runtime:
             self.profile.max_tool_speed,
         )
         self.frames = FrameRegistry({"plate": plate_frame(self.cell_spec)})
+        self.library = library if library is not None else SkillLibrary.load()
         self.tool_gravity = ToolGravity.of(self.profile.tool)  # skills see the contact wrench
         self._warm_up()
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
         self.dt = self.profile.control_period
-        self._commands: queue.SimpleQueue[_Start | _Stop] = queue.SimpleQueue()
+        self._commands: queue.SimpleQueue[_Start | _Stop | _Signal] = queue.SimpleQueue()
         self._lock = threading.Lock()  # guards _runs, held only to copy a record
         self._runs: dict[str, RunRecord] = {}
         self._pending: deque[_Start] = deque()
@@ -109,18 +120,23 @@ class Runtime:
             self.resolver.resolve([[task], [task]], kin.lower * 0.0)
 
     # --- called from any thread -------------------------------------------------------------
-    def submit(self, program: Program) -> RunRecord:
+    def submit(self, program: MoveToProgram | ProgramDocument) -> RunRecord:
         """Validate ``program`` against this robot and cell and queue it; returns its record.
 
         Raises ProgramError (naming the field) before anything is queued.
         """
-        check_program(program, self.profile, self.cell_spec)
+        plan: MoveToProgram | ProgramPlan
+        if isinstance(program, ProgramDocument):
+            plan = plan_program(program, self.library, self.frames.names())
+        else:
+            check_program(program, self.profile, self.cell_spec)
+            plan = program
         record = RunRecord(
             uuid.uuid4().hex[:12], program.model_dump(mode="json"), self.profile.name
         )
         with self._lock:
             self._runs[record.id] = record
-        self._commands.put(_Start(record.id, program))
+        self._commands.put(_Start(record.id, plan))
         return dataclasses.replace(record)
 
     def stop(self, run_id: str, reason: str = "stopped by request") -> None:
@@ -144,6 +160,10 @@ class Runtime:
     def runs(self) -> list[RunRecord]:
         with self._lock:
             return [dataclasses.replace(r) for r in self._runs.values()]
+
+    def signal(self, event: str) -> None:
+        """Raise an external event for the active program (any thread)."""
+        self._commands.put(_Signal(event))
 
     def fault(self, reason: str) -> None:
         """Fail the active run with ``reason`` and command standstill (control thread only)."""
@@ -232,7 +252,12 @@ class Runtime:
             if record.status is not RunStatus.QUEUED:
                 return None
         try:
-            skill = MoveToSkill(start.program, self.frames)
+            program = start.program
+            skill: MoveToSkill | ProgramExecutor = (
+                ProgramExecutor(program, self.frames)
+                if isinstance(program, ProgramPlan)
+                else MoveToSkill(program, self.frames)
+            )
             skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
         except Exception as exc:  # a run that cannot start fails; the loop goes on
             log.exception("run %s could not start", record.id)
@@ -265,6 +290,8 @@ class Runtime:
             if math.isfinite(skill.position_error):
                 record.position_error = skill.position_error
                 record.orientation_error = skill.orientation_error
+            if isinstance(skill, ProgramExecutor):
+                record.events = [{"t": e.t, "path": e.path, "event": e.event} for e in skill.events]
             self._forget_old_runs()
 
     def _forget_old_runs(self) -> None:
@@ -287,6 +314,9 @@ class Runtime:
                 return
             if isinstance(command, _Start):
                 self._pending.append(command)
+            elif isinstance(command, _Signal):
+                if self._active is not None and isinstance(self._active.skill, ProgramExecutor):
+                    self._active.skill.signal(command.event)
             elif self._active is not None and self._active.record.id == command.run_id:
                 self._finish(RunStatus.STOPPED, command.reason)
             else:

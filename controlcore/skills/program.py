@@ -1,20 +1,18 @@
-"""The inline program format accepted today: a single "move to" of the tool centre point.
-
-The full hierarchical skill model replaces this module's union with its own; a ``move_to``
-program stays valid as a one-skill program.
-"""
+"""The programs a run accepts: a quick ``move_to`` of the tool centre point (a full pose,
+for jogging and tests) or a ``program`` document built from skills (see ``document``)."""
 
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag
 
 from controlcore.errors import ProgramError
 from controlcore.robots.profile import RobotProfile
 from controlcore.sim.scene import CellSpec
+from controlcore.skills.document import ProgramDocument
 
 
 class _Model(BaseModel):
@@ -53,13 +51,22 @@ class MoveToProgram(_Model):
     timeout: float = Field(20.0, gt=0.0, le=600.0, description="[s] of simulated time")
 
 
-Program = MoveToProgram
+def _program_kind(value: Any) -> str:
+    """The tag of a program; a document without ``kind`` is a move-to, as it always was."""
+    kind = value.get("kind", "move_to") if isinstance(value, dict) else getattr(value, "kind", "")
+    return kind if kind in PROGRAM_KINDS else "move_to"
 
 
-def check_program(program: Program, profile: RobotProfile, cell: CellSpec) -> None:
-    """Checks against the attached robot and cell, before anything moves.
+PROGRAM_KINDS = ("move_to", "program")
+Program = Annotated[
+    Annotated[MoveToProgram, Tag("move_to")] | Annotated[ProgramDocument, Tag("program")],
+    Discriminator(_program_kind),
+]
 
-    Raises ProgramError naming the offending field.
+
+def check_program(program: MoveToProgram, profile: RobotProfile, cell: CellSpec) -> None:
+    """Checks of a move-to program against the attached robot and cell, before anything
+    moves. Raises ProgramError naming the offending field.
     """
     p = np.asarray(program.target.position)
     distance = math.hypot(*p)

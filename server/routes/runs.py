@@ -17,7 +17,11 @@ ServicesDep = Annotated[Services, Depends(get_services)]
 
 def program_error_detail(exc: ProgramError) -> list[dict[str, object]]:
     """A ProgramError in the shape of FastAPI's validation errors: ``loc`` names the field."""
-    loc = ["body", *exc.field.split(".")]
+    loc: list[str | int] = ["body"]
+    for part in exc.field.split("."):  # "children[1]" -> "children", 1
+        name, _, rest = part.partition("[")
+        loc.append(name)
+        loc.extend(int(i) for i in rest.replace("]", " ").replace("[", " ").split() if i.isdigit())
     return [{"loc": loc, "msg": exc.reason, "type": "value_error.program"}]
 
 

@@ -1,0 +1,106 @@
+"""The elementary skills: each turns its parameter values into one constraint.
+
+Axes are signed (``-z``): a move along ``-z`` at 0.02 m/s is a velocity constraint on ``vz``
+with reference -0.02; a push along ``-z`` with 10 N is a force constraint on ``fz`` with
+reference -10 N (the force the tool exerts, see ``features.wrench``). Move to skills complete
+when their target is reached within the tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from controlcore.controllers.feedforward import FeedforwardController
+from controlcore.controllers.proportional import ProportionalController
+from controlcore.itasc.constraint import Constraint
+from controlcore.itasc.features.base import Feature
+from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
+from controlcore.itasc.features.pose import PoseFeature
+from controlcore.itasc.features.position import PositionFeature
+from controlcore.itasc.features.velocity import AngularVelocityFeature, LinearVelocityFeature
+from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
+from controlcore.itasc.frames import FrameRegistry
+from controlcore.itasc.task import Task
+from controlcore.skills.parameters import LINEAR_AXES, ROTATION_AXES, Axis
+
+_INDEX = {name: i for i, name in enumerate(LINEAR_AXES)} | {
+    name: i for i, name in enumerate(ROTATION_AXES)
+}
+
+
+class ElementarySkill:
+    """One constraint plus what the executor needs: completion and a rate limit."""
+
+    def __init__(
+        self,
+        constraint: Constraint,
+        max_rate: float = math.inf,
+        tolerance: float | None = None,
+    ) -> None:
+        self.constraint = constraint
+        self.max_rate = max_rate  # |rate| cap of the constraint's task [m/s or rad/s]
+        self.tolerance = tolerance  # completes when |error| <= tolerance (move to only)
+
+    @property
+    def name(self) -> str:
+        return self.constraint.name
+
+    def task(self, task: Task) -> Task:
+        """The constraint's task with its rate capped at ``max_rate`` (direction kept)."""
+        norm = math.sqrt(float(task.rate @ task.rate))
+        if norm <= self.max_rate:
+            return task
+        return task._replace(rate=task.rate * (self.max_rate / norm))
+
+    def error(self) -> float:
+        e = self.constraint.error()
+        return math.sqrt(float(e @ e))
+
+    def reached(self) -> bool:
+        return self.tolerance is not None and self.error() <= self.tolerance
+
+
+def build(
+    kind: str, name: str, values: Mapping[str, Any], frames: FrameRegistry, tool: str
+) -> ElementarySkill:
+    """The elementary skill ``kind`` with checked parameter ``values`` (see parameters.py)."""
+    frame_name = values.get("frame", "world")
+    if kind == "hold_pose":
+        frame = frames.resolve(FrameRegistry.ENTRY, tool)
+        pose = PoseFeature(tool, frame)
+        return ElementarySkill(Constraint(name, pose, ProportionalController(values["gain"])))
+    frame = frames.resolve(frame_name, tool)
+    feature: Feature
+    if kind in ("move", "move_rotational"):
+        axis: Axis = values["axis"]
+        feature_cls = LinearVelocityFeature if kind == "move" else AngularVelocityFeature
+        prefix = "v" if kind == "move" else "w"
+        feature = feature_cls(tool, frame, (prefix + axis[0][-1],))
+        reference = axis[1] * values["speed"]
+        return ElementarySkill(Constraint(name, feature, FeedforwardController(), reference))
+    if kind in ("push", "push_rotational"):
+        axis = values["axis"]
+        if kind == "push":
+            feature = ForceFeature(tool, frame, ("f" + axis[0],))
+            target = values["force"]
+        else:
+            feature = TorqueFeature(tool, frame, ("m" + axis[0][-1],))
+            target = values["torque"]
+        controller = ProportionalController(values["gain"])
+        constraint = Constraint(name, feature, controller, axis[1] * target)
+        return ElementarySkill(constraint, max_rate=values["max_speed"])
+    if kind == "move_to":
+        feature = PositionFeature(tool, frame)
+        constraint = Constraint(
+            name, feature, ProportionalController(values["gain"]), np.asarray(values["position"])
+        )
+        return ElementarySkill(constraint, values["max_speed"], values["tolerance"])
+    if kind == "move_to_rotational":
+        feature = OrientationFeature(tool, frame, rpy_matrix(*values["rpy"]))
+        constraint = Constraint(name, feature, ProportionalController(values["gain"]))
+        return ElementarySkill(constraint, values["max_speed"], values["tolerance"])
+    raise ValueError(f"unknown elementary kind {kind!r}")

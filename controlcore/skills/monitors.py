@@ -1,0 +1,97 @@
+"""Monitors: conditions on signals that fire a skill's named events.
+
+Every monitor has a current value (shown in telemetry) and fires when the value crosses its
+threshold: force and torque thresholds along a signed axis of a frame (the wrench the tool
+exerts, after tool-gravity compensation), a duration, a control error below a threshold, an
+external event set through the API, and a fault when the contact force exceeds a limit.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
+from controlcore.itasc.frames import FrameRegistry
+from controlcore.robots.kinematics import RobotKinematics
+from controlcore.sim.cell import Measurement
+from controlcore.skills.parameters import Axis
+
+
+class Monitor:
+    """A checked monitor: ``update`` computes the value and returns whether it fires."""
+
+    def __init__(
+        self,
+        name: str,
+        event: str,
+        signal: Callable[[MonitorInput], float],
+        fires: Callable[[float], bool],
+    ) -> None:
+        self.name = name
+        self.event = event
+        self._signal = signal
+        self._fires = fires
+        self.value = math.nan
+
+    def update(self, inputs: MonitorInput) -> bool:
+        self.value = self._signal(inputs)
+        return self._fires(self.value)
+
+
+class MonitorInput:
+    """What monitors read in one tick."""
+
+    __slots__ = ("elapsed", "errors", "external", "kinematics", "measurement")
+
+    def __init__(
+        self,
+        kinematics: RobotKinematics,
+        measurement: Measurement,
+        elapsed: float,
+        external: frozenset[str],
+        errors: Mapping[str, Callable[[], float]],
+    ) -> None:
+        self.kinematics = kinematics
+        self.measurement = measurement
+        self.elapsed = elapsed  # time since the monitored skill was entered [s]
+        self.external = external  # external events raised since then
+        self.errors = errors  # control error of each child skill by name
+
+
+def build_monitor(
+    kind: str, name: str, event: str, fields: Mapping[str, Any], frames: FrameRegistry, tool: str
+) -> Monitor:
+    """``fields``: checked values (axis as Axis, threshold/seconds as float, frame name)."""
+    if kind in ("force_threshold", "torque_threshold"):
+        axis: Axis = fields["axis"]
+        frame = frames.resolve(fields.get("frame") or "world", tool)
+        feature = (
+            ForceFeature(tool, frame, ("f" + axis[0],))
+            if kind == "force_threshold"
+            else TorqueFeature(tool, frame, ("m" + axis[0][-1],))
+        )
+        sign, threshold = axis[1], float(fields["threshold"])
+
+        def along(i: MonitorInput) -> float:
+            return sign * float(feature.value(i.kinematics, i.measurement)[0])
+
+        return Monitor(name, event, along, lambda v: v >= threshold)
+    if kind == "duration":
+        seconds = float(fields["seconds"])
+        return Monitor(name, event, lambda i: i.elapsed, lambda v: v >= seconds)
+    if kind == "control_error":
+        child, threshold = str(fields["constraint"]), float(fields["threshold"])
+        return Monitor(name, event, lambda i: i.errors[child](), lambda v: v <= threshold)
+    if kind == "external":
+        return Monitor(name, event, lambda i: float(event in i.external), lambda v: v > 0.5)
+    if kind == "fault":
+        limit = float(fields["threshold"])
+
+        def force(i: MonitorInput) -> float:
+            f = i.measurement.wrench[:3]
+            return math.sqrt(float(f @ f))
+
+        return Monitor(name, event, force, lambda v: v > limit)
+    raise ValueError(f"unknown monitor kind {kind!r}")

@@ -1,0 +1,63 @@
+# The elementary skills (VDI 2860 inspired). Each is one constraint on the tool centre point;
+# composites combine them. Units: m, rad, s, N, N m.
+name: move
+kind: move
+description: Move the tool at constant speed along an axis of a frame.
+parameters:
+  axis: {type: axis, visibility: required, description: "direction of motion, e.g. -z"}
+  speed: {type: number, unit: m/s, default: 0.02, minimum: 0.0, maximum: 0.5}
+  frame: {type: frame, visibility: expert, default: world}
+---
+name: move_rotational
+kind: move_rotational
+description: Rotate the tool at constant angular speed about an axis of a frame.
+parameters:
+  axis: {type: rotation_axis, visibility: required, description: "rotation axis, e.g. ry"}
+  speed: {type: number, unit: rad/s, default: 0.1, minimum: 0.0, maximum: 1.0}
+  frame: {type: frame, visibility: expert, default: world}
+---
+name: move_to
+kind: move_to
+description: Move the tool centre point to a position; ends when it is reached.
+parameters:
+  position: {type: vector3, unit: m, visibility: required}
+  frame: {type: frame, visibility: expert, default: world}
+  max_speed: {type: number, unit: m/s, default: 0.25, minimum: 0.0, maximum: 2.0}
+  gain: {type: number, unit: 1/s, visibility: expert, default: 3.0, minimum: 0.0, maximum: 50.0}
+  tolerance: {type: number, unit: m, visibility: expert, default: 0.001, minimum: 0.0, maximum: 0.1}
+---
+name: move_to_rotational
+kind: move_to_rotational
+description: Turn the tool to an orientation (roll, pitch, yaw); ends when it is reached.
+parameters:
+  rpy: {type: rpy, unit: rad, visibility: required}
+  frame: {type: frame, visibility: expert, default: world}
+  max_speed: {type: number, unit: rad/s, default: 1.0, minimum: 0.0, maximum: 6.0}
+  gain: {type: number, unit: 1/s, visibility: expert, default: 3.0, minimum: 0.0, maximum: 50.0}
+  tolerance: {type: number, unit: rad, visibility: expert, default: 0.01, minimum: 0.0, maximum: 0.5}
+---
+name: push
+kind: push
+description: Press along an axis of a frame with a force (the tool moves until the contact pushes back).
+parameters:
+  axis: {type: axis, visibility: required, description: "direction of the force, e.g. -z"}
+  force: {type: number, unit: N, visibility: required, minimum: 0.0, maximum: 150.0}
+  gain: {type: number, unit: m/s/N, visibility: expert, default: 0.0005, minimum: 0.0, maximum: 0.01}
+  max_speed: {type: number, unit: m/s, visibility: expert, default: 0.05, minimum: 0.0, maximum: 0.5}
+  frame: {type: frame, visibility: expert, default: world}
+---
+name: push_rotational
+kind: push_rotational
+description: Apply a torque about an axis of a frame.
+parameters:
+  axis: {type: rotation_axis, visibility: required}
+  torque: {type: number, unit: N m, visibility: required, minimum: 0.0, maximum: 20.0}
+  gain: {type: number, unit: rad/s/N m, visibility: expert, default: 0.01, minimum: 0.0, maximum: 1.0}
+  max_speed: {type: number, unit: rad/s, visibility: expert, default: 0.3, minimum: 0.0, maximum: 2.0}
+  frame: {type: frame, visibility: expert, default: world}
+---
+name: hold_pose
+kind: hold_pose
+description: Keep the pose the tool had when the skill was entered.
+parameters:
+  gain: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.0, maximum: 50.0}
