@@ -77,10 +77,12 @@ class Node:
         return {}
 
     def _own_events(self, tick: _Tick) -> set[str]:
+        ctx = tick.ctx
         inputs = MonitorInput(
-            tick.ctx.kinematics,
-            tick.ctx.measurement,
-            tick.ctx.t - self.entered_at,
+            ctx.kinematics,
+            ctx.measurement,
+            ctx.dt,
+            ctx.t - self.entered_at,
             tick.external,
             self.errors(),
         )

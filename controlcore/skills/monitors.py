@@ -2,8 +2,10 @@
 
 Every monitor has a current value (shown in telemetry) and fires when the value crosses its
 threshold: force and torque thresholds along a signed axis of a frame (the wrench the tool
-exerts, after tool-gravity compensation), a duration, a control error below a threshold, an
-external event set through the API, and a fault when the contact force exceeds a limit.
+exerts, after tool-gravity compensation, low-pass filtered and required on several
+consecutive samples, so sensor noise does not fire them), a duration, a control error below
+a threshold, an external event set through the API, and a fault when the contact force
+exceeds a limit.
 """
 
 from __future__ import annotations
@@ -17,6 +19,21 @@ from controlcore.itasc.frames import FrameRegistry
 from controlcore.robots.kinematics import RobotKinematics
 from controlcore.sim.cell import Measurement
 from controlcore.skills.parameters import Axis
+
+FORCE_FILTER_TIME = 0.03  # [s] time constant of the force/torque monitors' low-pass
+FORCE_CONFIRM_SAMPLES = 3  # consecutive samples above the threshold before the event fires
+
+
+class LowPass:
+    """First-order low-pass ``y += (x - y) dt / (tau + dt)``, starting at the first sample."""
+
+    def __init__(self, tau: float) -> None:
+        self.tau = tau
+        self.y: float | None = None
+
+    def __call__(self, x: float, dt: float) -> float:
+        self.y = x if self.y is None else self.y + (x - self.y) * dt / (self.tau + dt)
+        return self.y
 
 
 class Monitor:
@@ -43,18 +60,20 @@ class Monitor:
 class MonitorInput:
     """What monitors read in one tick."""
 
-    __slots__ = ("elapsed", "errors", "external", "kinematics", "measurement")
+    __slots__ = ("dt", "elapsed", "errors", "external", "kinematics", "measurement")
 
     def __init__(
         self,
         kinematics: RobotKinematics,
         measurement: Measurement,
+        dt: float,
         elapsed: float,
         external: frozenset[str],
         errors: Mapping[str, Callable[[], float]],
     ) -> None:
         self.kinematics = kinematics
         self.measurement = measurement
+        self.dt = dt  # control period [s]
         self.elapsed = elapsed  # time since the monitored skill was entered [s]
         self.external = external  # external events raised since then
         self.errors = errors  # control error of each child skill by name
@@ -73,11 +92,17 @@ def build_monitor(
             else TorqueFeature(tool, frame, ("m" + axis[0][-1],))
         )
         sign, threshold = axis[1], float(fields["threshold"])
+        smooth = LowPass(FORCE_FILTER_TIME)
+        count = [0]
 
         def along(i: MonitorInput) -> float:
-            return sign * float(feature.value(i.kinematics, i.measurement)[0])
+            return smooth(sign * float(feature.value(i.kinematics, i.measurement)[0]), i.dt)
 
-        return Monitor(name, event, along, lambda v: v >= threshold)
+        def above(v: float) -> bool:
+            count[0] = count[0] + 1 if v >= threshold else 0
+            return count[0] >= FORCE_CONFIRM_SAMPLES
+
+        return Monitor(name, event, along, above)
     if kind == "duration":
         seconds = float(fields["seconds"])
         return Monitor(name, event, lambda i: i.elapsed, lambda v: v >= seconds)
