@@ -14,6 +14,7 @@ from pydantic import ValidationError
 
 from controlcore.errors import TaskbenchError
 from controlcore.robots.profile import available_profiles
+from controlcore.skills.program import PROGRAM_KINDS
 
 
 def _location(root: str, loc: tuple[int | str, ...]) -> str:
@@ -59,13 +60,15 @@ def _serve(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    """Run a program file headless and unpaced; print the run record as JSON."""
+    """Run a program file headless and unpaced; print the events and the run record."""
+    from pydantic import TypeAdapter
+
     from controlcore.runtime.runtime import Runtime
-    from controlcore.skills.program import MoveToProgram
+    from controlcore.skills.program import Program
 
     try:
         data = yaml.safe_load(Path(args.program).read_text())
-        program = MoveToProgram.model_validate(data)
+        program = TypeAdapter(Program).validate_python(data)
         runtime = Runtime(args.robot)
         record = runtime.submit(program)
         record = runtime.run_until_finished(record.id, max_time=program.timeout + 1.0)
@@ -74,7 +77,8 @@ def _run(args: argparse.Namespace) -> int:
         return 2
     except ValidationError as exc:
         for error in exc.errors():
-            print(f"taskbench: {_location('program', error['loc'])}: {error['msg']}",
+            loc = [p for p in error["loc"] if p not in PROGRAM_KINDS]  # drop the union's tag
+            print(f"taskbench: {_location('program', tuple(loc))}: {error['msg']}",
                   file=sys.stderr)  # fmt: skip
         return 2
     except TaskbenchError as exc:
@@ -88,8 +92,15 @@ def _run(args: argparse.Namespace) -> int:
         "position_error_m": record.position_error,
         "orientation_error_rad": record.orientation_error,
         "reason": record.reason,
+        "events": record.events,
     }
-    print(json.dumps(out, indent=2))
+    if not args.json:
+        for e in record.events:
+            print(f"{e['t']:8.3f} s  {e['path']:40s} {e['event']}")
+        print(f"{record.status.value} after {record.duration or 0.0:.3f} s on {record.robot}"
+              + (f": {record.reason}" if record.reason else ""))  # fmt: skip
+    else:
+        print(json.dumps(out, indent=2))
     return 0 if record.status.value == "succeeded" else 1
 
 
@@ -125,6 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run a program file headless, as fast as possible")
     run.add_argument("program", help="YAML or JSON program file")
     run.add_argument("--robot", default="ur5", choices=available_profiles())
+    run.add_argument("--json", action="store_true", help="print the run record as JSON")
     run.set_defaults(func=_run)
     robots = sub.add_parser("robots", help="list the robot profiles")
     robots.set_defaults(func=_robots)

@@ -27,7 +27,7 @@ def test_move_to_example_succeeds_on_every_robot() -> None:
 def test_headless_run_of_a_library_program() -> None:
     program = ROOT / "skill_library" / "programs" / "approach_plate.yaml"
     out = subprocess.run(
-        [sys.executable, "-m", "server.cli", "run", str(program), "--robot", "xarm7"],
+        [sys.executable, "-m", "server.cli", "run", str(program), "--robot", "xarm7", "--json"],
         cwd=ROOT, capture_output=True, text=True,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
@@ -56,3 +56,13 @@ def test_headless_run_rejects_a_binary_file(tmp_path: Path) -> None:
     out = headless(garbage)
     assert out.returncode == 2
     assert "cannot read" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_headless_run_prints_the_event_sequence_of_a_program() -> None:
+    program = ROOT / "skill_library" / "programs" / "press_on_plate.yaml"
+    out = headless(program)
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    assert [line.split()[-1] for line in lines[:-1]] == ["done", "contact", "done", "held", "done",
+                                                         "done"]  # fmt: skip
+    assert lines[-1].startswith("succeeded after")

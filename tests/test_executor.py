@@ -1,0 +1,98 @@
+"""Programs run in the simulated cell: composites end on their own monitors, from real
+contact forces; the same program file runs on every robot."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+
+from controlcore.runtime import RunStatus, Runtime
+from controlcore.skills.document import ProgramDocument
+from tests.conftest import ROBOTS
+
+PROGRAMS = Path(__file__).resolve().parent.parent / "skill_library" / "programs"
+
+
+def load(name: str) -> ProgramDocument:
+    return ProgramDocument.model_validate(yaml.safe_load((PROGRAMS / name).read_text()))
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_press_on_plate_runs_on_every_robot_from_one_file(robot: str) -> None:
+    runtime = Runtime(robot)
+    record = runtime.run_until_finished(runtime.submit(load("press_on_plate.yaml")).id, 60.0)
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    events = [(e["path"], e["event"]) for e in record.events]
+    assert events == [
+        ("program.root.children[0]", "done"),
+        ("program.root.children[1]", "contact"),
+        ("program.root.children[1]", "done"),
+        ("program.root.children[2]", "held"),
+        ("program.root.children[2]", "done"),
+        ("program.root", "done"),
+    ]
+    rows, _ = runtime.telemetry.since(0)
+    contact_t = next(e["t"] for e in record.events if e["event"] == "contact")
+    at_contact = rows[np.searchsorted(rows["t"], contact_t + record.started_at)]
+    assert at_contact["plate_deflection"] > 1e-5  # the event came from touching the plate
+    stiffness = runtime.cell_spec.plate.stiffness
+    pressed = rows["plate_deflection"][-50:].mean() * stiffness  # [N] at the end
+    assert 8.0 < pressed < 11.0  # pushing 10 N, the spring says so
+
+
+def test_approach_moves_only_along_its_axis() -> None:
+    runtime = Runtime("ur5")
+    doc = ProgramDocument.model_validate(
+        {"name": "approach", "root": {"skill": "move_into_contact",
+                                       "values": {"direction": "-z", "contact_force": 2.0}}}
+    )  # fmt: skip
+    start = runtime.kinematics.forward(np.asarray(runtime.profile.home), "tcp")
+    record = runtime.run_until_finished(runtime.submit(doc).id, 30.0)
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    rows, _ = runtime.telemetry.since(0)
+    drift = rows["tcp_position"][:, :2] - start.translation[:2]
+    assert np.abs(drift).max() < 5e-4  # hold pose keeps x, y while moving along -z
+    assert rows["tcp_position"][-1, 2] < start.translation[2] - 0.1
+
+
+def graph(extra: dict[str, Any] | None = None) -> ProgramDocument:
+    wait = {"name": "wait_for_go", "kind": "concurrency", "children": [{"skill": "hold_pose"}],
+            "monitors": [{"kind": "external", "event": "go"},
+                         {"kind": "duration", "event": "too_long", "seconds": 5.0}],
+            "ends_on": ["go"], "fails_on": ["too_long"]}  # fmt: skip
+    cell = {
+        "name": "cell", "kind": "state_graph", "initial": "wait",
+        "states": {"wait": {"skill": "wait_for_go"},
+                   "lift": {"skill": "move_to", "values": {"position": [0.45, 0.1, 0.3]}}},
+        "transitions": [{"source": "wait", "event": "go", "target": "lift"},
+                        {"source": "wait", "event": "done", "target": "lift"},
+                        {"source": "lift", "event": "done", "target": "succeeded"}],
+    }  # fmt: skip
+    return ProgramDocument.model_validate(
+        {"name": "graph", "skills": [wait, cell], "root": {"skill": "cell"}, **(extra or {})}
+    )
+
+
+def test_a_state_graph_follows_an_external_event() -> None:
+    runtime = Runtime("xarm7")
+    run_id = runtime.submit(graph()).id
+    for _ in range(100):  # 0.4 s waiting
+        runtime.step()
+    assert runtime.run(run_id).status is RunStatus.RUNNING
+    runtime.signal("go")
+    record = runtime.run_until_finished(run_id, 20.0)
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    go = next(e for e in record.events if e["event"] == "go")
+    assert 0.35 < go["t"] < 0.5
+    assert [e["event"] for e in record.events][-2:] == ["done", "done"]
+
+
+def test_a_fails_on_event_fails_the_run_with_its_name() -> None:
+    runtime = Runtime("ur5")
+    record = runtime.run_until_finished(runtime.submit(graph()).id, 20.0)  # nobody says go
+    assert record.status is RunStatus.FAILED
+    assert "too_long" in record.reason and "program.root.states.wait" in record.reason
