@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
@@ -29,10 +30,10 @@ def client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[TestClient]:
         yield c
 
 
-def wait_final(client: TestClient, run_id: str, timeout: float = 20.0) -> dict[str, object]:
+def wait_final(client: TestClient, run_id: str, timeout: float = 20.0) -> dict[str, Any]:
     end = time.monotonic() + timeout
     while time.monotonic() < end:
-        run: dict[str, object] = client.get(f"/api/v1/runs/{run_id}").json()
+        run: dict[str, Any] = client.get(f"/api/v1/runs/{run_id}").json()
         if run["status"] in ("succeeded", "failed", "stopped"):
             return run
         time.sleep(0.05)
@@ -173,3 +174,42 @@ def test_settings_come_from_the_environment(
     monkeypatch.setenv("TASKBENCH_ROBOT", "kuka")
     with pytest.raises(ValueError, match="unknown robot profile 'kuka'"):
         Settings()
+
+
+PRESS = {"kind": "program", "name": "approach", "root": {"skill": "move_into_contact",
+         "values": {"direction": "-z", "contact_force": 2.0}}}  # fmt: skip
+
+
+def test_a_program_document_runs_over_rest_and_reports_its_events(client: TestClient) -> None:
+    response = client.post("/api/v1/runs", json={"program": PRESS})
+    assert response.status_code == 201, response.text
+    run = wait_final(client, response.json()["id"], timeout=30.0)
+    assert run["status"] == "succeeded", run["reason"]
+    assert [e["event"] for e in run["events"]] == ["contact", "done"]
+
+
+def test_an_invalid_program_document_names_the_nested_field(client: TestClient) -> None:
+    bad = {
+        **PRESS,
+        "root": {
+            "skill": "slide_into_contact",
+            "values": {"direction": "x", "press_axis": "-z", "press_force": -1},
+        },
+    }
+    response = client.post("/api/v1/runs", json={"program": bad})
+    assert response.status_code == 422
+    loc = response.json()["detail"][0]["loc"]
+    assert loc == ["body", "program", "root", "values", "press_force"]
+    typo = {**PRESS, "root": {"skil": "move"}}
+    response = client.post("/api/v1/runs", json={"program": typo})
+    assert response.status_code == 422
+    assert ["body", "program", "root", "skil"] in [e["loc"] for e in response.json()["detail"]]
+
+
+def test_the_library_and_the_program_schema_are_served(client: TestClient) -> None:
+    skills = {s["name"]: s for s in client.get("/api/v1/skills").json()}
+    assert skills["push"]["parameters"]["force"]["unit"] == "N"
+    assert skills["push"]["parameters"]["force"]["visibility"] == "required"
+    assert client.get("/api/v1/skills/wiggle").status_code == 404
+    schema = client.get("/api/v1/schema/program").json()
+    assert "ProgramDocument" in str(schema) and "MoveToProgram" in str(schema)
