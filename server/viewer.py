@@ -37,14 +37,14 @@ class SceneViewer:
         )
         self.tcp = self.server.scene.add_frame("/tcp", axes_length=0.05, axes_radius=0.003)
         tool = runtime.profile.tool
-        probe = tool.length - tool.tip_radius
+        probe = tool.probe_length
         self.server.scene.add_cylinder(
             "/tcp/probe", radius=tool.radius, height=probe, color=(50, 50, 60),
-            position=(0.0, 0.0, -tool.tip_radius - probe / 2),
+            position=(0.0, 0.0, -2 * tool.tip[2] - probe / 2),
         )  # fmt: skip
-        self.server.scene.add_icosphere(
-            "/tcp/tip", radius=tool.tip_radius, color=(230, 100, 30),
-            position=(0.0, 0.0, -tool.tip_radius),
+        self.server.scene.add_box(
+            "/tcp/tip", color=(230, 100, 30), dimensions=np.asarray(tool.tip) * 2.0,
+            position=(0.0, 0.0, -tool.tip[2]),
         )  # fmt: skip
         self.server.gui.configure_theme(control_layout="collapsible", show_logo=False)
         self.server.initial_camera.position = (1.4, -1.1, 0.9)

@@ -24,22 +24,31 @@ class _Strict(BaseModel):
 
 
 class ToolSpec(_Strict):
-    """A cylindrical probe with a spherical tip, mounted on the F/T sensor at the flange."""
+    """A cylindrical probe ending in a small box (the tip, e.g. a clip or a pressing pad),
+    mounted on the F/T sensor at the flange. The tool centre point is the centre of the tip's
+    end face."""
 
     length: float = Field(0.12, gt=0.0, le=0.5, description="flange to tool tip [m]")
     radius: float = Field(0.015, gt=0.0, le=0.1, description="probe radius [m]")
-    tip_radius: float = Field(0.01, gt=0.0, le=0.1, description="contact sphere radius [m]")
+    tip: tuple[float, float, float] = Field(
+        (0.015, 0.01, 0.006), description="half sizes of the tip box along tool x, y, z [m]"
+    )
     mass: float = Field(0.4, gt=0.0, le=10.0, description="tool mass below the sensor [kg]")
 
     # the probe cylinder carries this share of the mass, the tip sphere the rest
     PROBE_MASS_FRACTION: ClassVar[float] = 0.9
 
     def center_of_mass(self) -> list[float]:
-        """Centre of mass in sensor (flange) axes [m]: probe from the flange to the tip
-        sphere's centre, tip sphere at ``length - tip_radius``."""
-        probe = self.length - self.tip_radius
+        """Centre of mass in sensor (flange) axes [m]: the probe from the flange to the tip,
+        the tip box centred at ``length - tip[2]``."""
+        probe = self.probe_length
         f = self.PROBE_MASS_FRACTION
-        return [0.0, 0.0, f * probe / 2.0 + (1.0 - f) * probe]
+        return [0.0, 0.0, f * probe / 2.0 + (1.0 - f) * (self.length - self.tip[2])]
+
+    @property
+    def probe_length(self) -> float:
+        """Flange to the tip box [m]."""
+        return self.length - 2.0 * self.tip[2]
 
 
 class ServoSpec(_Strict):

@@ -106,8 +106,8 @@ def _add_cell(spec: mujoco.MjSpec, profile: RobotProfile, cell: CellSpec) -> Non
     tool_body.add_geom(
         name="tool_probe",
         type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-        size=[tool.radius, (tool.length - tool.tip_radius) / 2.0, 0.0],
-        pos=[0.0, 0.0, (tool.length - tool.tip_radius) / 2.0],
+        size=[tool.radius, tool.probe_length / 2.0, 0.0],
+        pos=[0.0, 0.0, tool.probe_length / 2.0],
         mass=tool.mass * tool.PROBE_MASS_FRACTION,
         contype=0,
         conaffinity=0,
@@ -115,9 +115,9 @@ def _add_cell(spec: mujoco.MjSpec, profile: RobotProfile, cell: CellSpec) -> Non
     )
     tool_body.add_geom(
         name="tool_tip",
-        type=mujoco.mjtGeom.mjGEOM_SPHERE,
-        size=[tool.tip_radius, 0.0, 0.0],
-        pos=[0.0, 0.0, tool.length - tool.tip_radius],
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=list(tool.tip),
+        pos=[0.0, 0.0, tool.length - tool.tip[2]],
         mass=tool.mass * (1.0 - tool.PROBE_MASS_FRACTION),
         contype=_ROBOT_BITS[0],
         conaffinity=_ROBOT_BITS[1],

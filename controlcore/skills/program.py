@@ -83,22 +83,20 @@ def check_program(program: MoveToProgram, profile: RobotProfile, cell: CellSpec)
             f"{radius:.3f} m from the robot's base axis, inside the "
             f"{profile.min_radius:.3f} m the {profile.display_name} cannot reach around itself",
         )
-    tip = profile.tool.tip_radius
-    floor = cell.table.top_height + tip
+    floor = cell.table.top_height  # the tcp is the lowest point of the tool
     if p[2] < floor:
         raise ProgramError(
             "program.target.position",
             f"z = {p[2]:.3f} m is below the table surface (lowest allowed {floor:.3f} m)",
         )
     plate = cell.plate
-    over_plate = (
-        max(abs(p[0] - plate.center[0]), abs(p[1] - plate.center[1])) < plate.half_size + tip
-    )
-    if over_plate and p[2] < plate.top_height + tip:
+    footprint = plate.half_size + max(profile.tool.tip[0], profile.tool.tip[1])
+    over_plate = max(abs(p[0] - plate.center[0]), abs(p[1] - plate.center[1])) < footprint
+    if over_plate and p[2] < plate.top_height:
         raise ProgramError(
             "program.target.position",
             f"z = {p[2]:.3f} m is inside the plate (lowest allowed above it "
-            f"{plate.top_height + tip:.3f} m); pressing on it is a force task, not a move",
+            f"{plate.top_height:.3f} m); pressing on it is a force task, not a move",
         )
     if program.max_speed > profile.max_tool_speed:
         raise ProgramError(

@@ -4,7 +4,7 @@ display_name: Franka Panda
 urdf: robots/panda_description/urdf/panda.urdf
 drop_links: [panda_hand]
 flange_frame: panda_link8
-tool: {length: 0.12, radius: 0.015, tip_radius: 0.01, mass: 0.4}
+tool: {length: 0.12, radius: 0.015, tip: [0.015, 0.01, 0.006], mass: 0.4}
 home: [0.0, -0.7854, 0.0, -2.3562, 0.0, 1.5708, 0.7854]
 joint_velocity_limits: [2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]
 control_rate_hz: 1000

@@ -4,7 +4,7 @@ name: ur5
 display_name: UR5
 urdf: robots/ur_description/urdf/ur5_robot.urdf
 flange_frame: tool0
-tool: {length: 0.12, radius: 0.015, tip_radius: 0.01, mass: 0.4}
+tool: {length: 0.12, radius: 0.015, tip: [0.015, 0.01, 0.006], mass: 0.4}
 home: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
 joint_velocity_limits: [3.0, 3.0, 3.0, 3.0, 3.0, 3.0]
 control_rate_hz: 125

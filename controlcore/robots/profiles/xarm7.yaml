@@ -4,7 +4,7 @@ name: xarm7
 display_name: xArm7
 urdf: robots/xarm_description/urdf/xarm7.urdf
 flange_frame: link_eef
-tool: {length: 0.12, radius: 0.015, tip_radius: 0.01, mass: 0.4}
+tool: {length: 0.12, radius: 0.015, tip: [0.015, 0.01, 0.006], mass: 0.4}
 home: [0.0, 0.0, 0.0, 1.5708, 0.0, 1.5708, 0.0]
 joint_velocity_limits: [3.0, 3.0, 3.0, 3.0, 3.0, 3.0, 3.0]
 control_rate_hz: 250
