@@ -73,6 +73,21 @@ class SceneViewer:
             position=(plate.center[0], plate.center[1], plate.top_height - plate.thickness / 2),
         )
 
+        rail = spec.din_rail
+        if rail is not None:
+            thickness = 0.008
+            self.server.scene.add_box(
+                "/cell/din_rail", color=(190, 190, 180),
+                dimensions=(rail.width, rail.length, thickness),
+                position=(rail.center[0], rail.center[1], rail.top_height - thickness / 2),
+            )  # fmt: skip
+            self.server.scene.add_box(
+                "/cell/din_rail_stop", color=(170, 170, 160),
+                dimensions=(rail.stop_width, rail.length, rail.stop_height),
+                position=(rail.center[0] + rail.width / 2 - rail.stop_width / 2, rail.center[1],
+                          rail.top_height + rail.stop_height / 2),
+            )  # fmt: skip
+
     def start(self) -> None:
         self._thread.start()
 

@@ -33,7 +33,7 @@ from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.runtime.telemetry import Sample, TelemetryRing
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
-from controlcore.sim.scene import CellSpec, plate_frame
+from controlcore.sim.scene import CellSpec, cell_frames
 from controlcore.skills.document import ProgramDocument
 from controlcore.skills.executor import ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
@@ -92,7 +92,7 @@ class Runtime:
             TCP_FRAME,
             self.profile.max_tool_speed,
         )
-        self.frames = FrameRegistry({"plate": plate_frame(self.cell_spec)})
+        self.frames = FrameRegistry(cell_frames(self.cell_spec))
         self.library = library if library is not None else SkillLibrary.load()
         self.tool_gravity = ToolGravity.of(self.profile.tool)  # skills see the contact wrench
         self._warm_up()

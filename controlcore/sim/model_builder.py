@@ -17,13 +17,12 @@ import numpy as np
 from controlcore.errors import ConfigurationError
 from controlcore.robots.description import RobotDescription
 from controlcore.robots.profile import RobotProfile
+from controlcore.sim.fixtures import PLATE_JOINT, add_din_rail, add_plate
 from controlcore.sim.scene import CellSpec
 
 TOOL_BODY = "tool"
 SENSOR_SITE = "ft_sensor"
 TCP_SITE = "tcp"
-PLATE_BODY = "plate"
-PLATE_JOINT = "plate_spring"
 FORCE_SENSOR = "ft_force"
 TORQUE_SENSOR = "ft_torque"
 
@@ -31,6 +30,7 @@ TORQUE_SENSOR = "ft_torque"
 _ROBOT_BITS = (1, 0)
 _ENV_BITS = (0, 1)
 _STIFF_CONTACT = (0.002, 1.0)  # solref: time constant [s], damping ratio
+TIP_FRICTION = 0.2  # sliding friction of the tool tip (MuJoCo takes the larger of two geoms)
 
 
 @dataclass(frozen=True)
@@ -75,28 +75,9 @@ def _add_cell(spec: mujoco.MjSpec, profile: RobotProfile, cell: CellSpec) -> Non
         solref=list(_STIFF_CONTACT),
     )
 
-    plate = cell.plate
-    center_z = plate.top_height - plate.thickness / 2.0
-    body = world.add_body(name=PLATE_BODY, pos=[plate.center[0], plate.center[1], center_z])
-    omega = math.sqrt(plate.stiffness / plate.mass)
-    body.add_joint(
-        name=PLATE_JOINT,
-        type=mujoco.mjtJoint.mjJNT_SLIDE,
-        axis=[0.0, 0.0, 1.0],
-        stiffness=plate.stiffness,
-        damping=2.0 * plate.damping_ratio * omega * plate.mass,
-        springref=plate.mass * 9.81 / plate.stiffness,  # rest position 0 under gravity
-    )
-    body.add_geom(
-        name="plate",
-        type=mujoco.mjtGeom.mjGEOM_BOX,
-        size=[plate.half_size, plate.half_size, plate.thickness / 2.0],
-        mass=plate.mass,
-        rgba=[0.6, 0.65, 0.7, 1.0],
-        contype=_ENV_BITS[0],
-        conaffinity=_ENV_BITS[1],
-        solref=list(_STIFF_CONTACT),
-    )
+    add_plate(world, cell.plate, _ENV_BITS, _STIFF_CONTACT)
+    if cell.din_rail is not None:
+        add_din_rail(world, cell.din_rail, _ENV_BITS, _STIFF_CONTACT)
 
     flange = spec.body(profile.flange_frame)
     if flange is None:
@@ -117,6 +98,7 @@ def _add_cell(spec: mujoco.MjSpec, profile: RobotProfile, cell: CellSpec) -> Non
         name="tool_tip",
         type=mujoco.mjtGeom.mjGEOM_BOX,
         size=list(tool.tip),
+        friction=[TIP_FRICTION, 0.005, 0.0001],
         pos=[0.0, 0.0, tool.length - tool.tip[2]],
         mass=tool.mass * (1.0 - tool.PROBE_MASS_FRACTION),
         contype=_ROBOT_BITS[0],

@@ -21,6 +21,23 @@ class PlateSpec(BaseModel):
     mass: float = Field(0.3, gt=0.0, le=20.0, description="moving plate mass [kg]")
 
 
+class DinRailSpec(BaseModel):
+    """A top-hat rail (35 mm) along y on a compliant mount, with an end stop at +x: a clip
+    slid along +x on it hits the stop; rotated about y on it, it presses an edge into it."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    center: tuple[float, float] = Field((0.45, 0.25), description="rail centre x, y [m]")
+    width: float = Field(0.035, gt=0.0, le=0.1, description="along x [m]")
+    length: float = Field(0.2, gt=0.0, le=1.0, description="along y [m]")
+    top_height: float = Field(0.06, gt=0.0, le=1.0, description="top surface z at rest [m]")
+    stop_height: float = Field(0.01, gt=0.0, le=0.05, description="end stop above the top [m]")
+    stop_width: float = Field(0.006, gt=0.0, le=0.05, description="end stop along x [m]")
+    stiffness: float = Field(20000.0, gt=0.0, le=1e7, description="mount stiffness x, z [N/m]")
+    damping_ratio: float = Field(0.5, ge=0.0, le=5.0)
+    mass: float = Field(0.3, gt=0.0, le=20.0, description="[kg]")
+
+
 class TableSpec(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -39,6 +56,18 @@ def plate_frame(cell: CellSpec) -> pin.SE3:
     return pin.SE3(np.eye(3), np.array([p.center[0], p.center[1], p.top_height]))
 
 
+def cell_frames(cell: CellSpec) -> dict[str, pin.SE3]:
+    """The object frames a cell offers programs besides the world: ``plate`` and, if there
+    is one, ``din_rail`` (top surface centre, world-aligned)."""
+    frames = {"plate": plate_frame(cell)}
+    rail = cell.din_rail
+    if rail is not None:
+        frames["din_rail"] = pin.SE3(
+            np.eye(3), np.array([rail.center[0], rail.center[1], rail.top_height])
+        )
+    return frames
+
+
 class CellSpec(BaseModel):
     """Everything about the cell that is not the robot."""
 
@@ -46,6 +75,7 @@ class CellSpec(BaseModel):
 
     table: TableSpec = TableSpec()
     plate: PlateSpec = PlateSpec()
+    din_rail: DinRailSpec | None = DinRailSpec()
     physics_dt: float = Field(0.001, gt=0.0, le=0.001, description="physics step [s] (>= 1 kHz)")
     link_collisions: bool = Field(
         False,

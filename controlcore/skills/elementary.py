@@ -20,7 +20,6 @@ from controlcore.itasc.constraint import Constraint
 from controlcore.itasc.features.base import Feature
 from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
 from controlcore.itasc.features.pose import PoseFeature
-from controlcore.itasc.features.position import PositionFeature
 from controlcore.itasc.features.velocity import AngularVelocityFeature, LinearVelocityFeature
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
 from controlcore.itasc.frames import FrameRegistry
@@ -40,10 +39,12 @@ class ElementarySkill:
         constraint: Constraint,
         max_rate: float = math.inf,
         tolerance: float | None = None,
+        error_rows: slice = slice(None),
     ) -> None:
         self.constraint = constraint
         self.max_rate = max_rate  # |rate| cap of the constraint's task [m/s or rad/s]
         self.tolerance = tolerance  # completes when |error| <= tolerance (move to only)
+        self.error_rows = error_rows  # the rows the error and tolerance are about
 
     @property
     def name(self) -> str:
@@ -57,7 +58,7 @@ class ElementarySkill:
         return task._replace(rate=task.rate * (self.max_rate / norm))
 
     def error(self) -> float:
-        e = self.constraint.error()
+        e = self.constraint.error()[self.error_rows]
         return math.sqrt(float(e @ e))
 
     def reached(self) -> bool:
@@ -93,12 +94,11 @@ def build(
         controller = ProportionalController(values["gain"])
         constraint = Constraint(name, feature, controller, axis[1] * target)
         return ElementarySkill(constraint, max_rate=values["max_speed"])
-    if kind == "move_to":
-        feature = PositionFeature(tool, frame)
-        constraint = Constraint(
-            name, feature, ProportionalController(values["gain"]), np.asarray(values["position"])
-        )
-        return ElementarySkill(constraint, values["max_speed"], values["tolerance"])
+    if kind == "move_to":  # the position, keeping the orientation held at entry
+        feature = PoseFeature(tool, frame, hold_entry_orientation=True)
+        reference = np.concatenate([np.asarray(values["position"]), np.zeros(3)])
+        constraint = Constraint(name, feature, ProportionalController(values["gain"]), reference)
+        return ElementarySkill(constraint, values["max_speed"], values["tolerance"], slice(0, 3))
     if kind == "move_to_rotational":
         feature = OrientationFeature(tool, frame, rpy_matrix(*values["rpy"]))
         constraint = Constraint(name, feature, ProportionalController(values["gain"]))

@@ -18,7 +18,7 @@ parameters:
 ---
 name: move_to
 kind: move_to
-description: Move the tool centre point to a position; ends when it is reached.
+description: Move the tool centre point to a position, keeping its orientation; ends when it is reached.
 parameters:
   position: {type: vector3, unit: m, visibility: required}
   frame: {type: frame, visibility: expert, default: world}

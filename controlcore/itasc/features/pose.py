@@ -29,9 +29,12 @@ class PoseFeature:
         frame: ObjectFrame,
         target_rotation: Vector | None = None,
         axes: Sequence[str] = POSE_AXES,
+        hold_entry_orientation: bool = False,
     ) -> None:
         """target_rotation: wanted tool orientation (3, 3) in the object frame (identity if
-        omitted); the wanted position is the constraint's reference on x, y, z."""
+        omitted); hold_entry_orientation: instead, keep the orientation the tool has when the
+        skill is entered. The wanted position is the constraint's reference on x, y, z."""
+        self.hold_entry_orientation = hold_entry_orientation
         self.tool = tool
         self.frame = frame
         self.axes, self._rows = select_axes(axes, POSE_AXES, "pose")
@@ -47,6 +50,8 @@ class PoseFeature:
 
     def enter(self, kin: RobotKinematics) -> None:
         self.frame.enter(kin)
+        if self.hold_entry_orientation:
+            self.set_target(self.frame.rotation_t @ kin.placement(self.tool)[1])
         self._revision = -1
 
     def _update(self, kin: RobotKinematics) -> None:
