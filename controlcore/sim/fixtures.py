@@ -59,6 +59,16 @@ def add_din_rail(world: mujoco.MjsBody, rail: DinRailSpec, bits: Bits, solref: S
     sag = rail.mass * 9.81 / rail.stiffness
     _spring(body, "din_rail_x", [1.0, 0.0, 0.0], rail.stiffness, rail.damping_ratio, rail.mass, 0.0)
     _spring(body, "din_rail_z", [0.0, 0.0, 1.0], rail.stiffness, rail.damping_ratio, rail.mass, sag)
+    inertia = rail.mass * rail.width**2 / 12.0  # about y, of the rail's cross-section
+    omega = math.sqrt(rail.tilt_stiffness / inertia)
+    body.add_joint(
+        name="din_rail_latch",
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0.0, 1.0, 0.0],
+        pos=[0.0, 0.0, thickness / 2],  # about the top surface's centre line
+        stiffness=rail.tilt_stiffness,
+        damping=2.0 * rail.damping_ratio * omega * inertia,
+    )
     common = dict(type=mujoco.mjtGeom.mjGEOM_BOX, contype=bits[0], conaffinity=bits[1],
                   solref=list(solref), rgba=[0.75, 0.75, 0.7, 1.0],
                   friction=[RAIL_FRICTION, 0.005, 0.0001])  # fmt: skip
@@ -68,6 +78,15 @@ def add_din_rail(world: mujoco.MjsBody, rail: DinRailSpec, bits: Bits, solref: S
         name="din_rail_stop",
         size=[rail.stop_width / 2, rail.length / 2, rail.stop_height / 2],
         pos=[rail.width / 2 - rail.stop_width / 2, 0.0, thickness / 2 + rail.stop_height / 2],
-        mass=rail.mass * 0.2,
+        mass=rail.mass * 0.15,
         **common,
     )
+    lip = 0.003  # [m] thickness
+    body.add_geom(
+        name="din_rail_lip",
+        size=[rail.lip_length / 2, rail.length / 2, lip / 2],
+        pos=[rail.width / 2 - rail.stop_width - rail.lip_length / 2, 0.0,
+             thickness / 2 + rail.lip_gap + lip / 2],
+        mass=rail.mass * 0.05,
+        **common,
+    )  # fmt: skip

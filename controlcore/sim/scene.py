@@ -23,7 +23,9 @@ class PlateSpec(BaseModel):
 
 class DinRailSpec(BaseModel):
     """A top-hat rail (35 mm) along y on a compliant mount, with an end stop at +x: a clip
-    slid along +x on it hits the stop; rotated about y on it, it presses an edge into it."""
+    slid along +x on it goes under the stop's lip and hits the stop; turned about -y while
+    seated, it is caught between lip and rail and turns the rail's latch against a spring, so
+    the torque about y rises until the clip snaps."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
@@ -31,9 +33,14 @@ class DinRailSpec(BaseModel):
     width: float = Field(0.035, gt=0.0, le=0.1, description="along x [m]")
     length: float = Field(0.2, gt=0.0, le=1.0, description="along y [m]")
     top_height: float = Field(0.06, gt=0.0, le=1.0, description="top surface z at rest [m]")
-    stop_height: float = Field(0.01, gt=0.0, le=0.05, description="end stop above the top [m]")
+    stop_height: float = Field(0.018, gt=0.0, le=0.05, description="end stop above the top [m]")
+    lip_gap: float = Field(0.013, gt=0.0, le=0.05, description="rail top to the lip's underside [m]")
+    lip_length: float = Field(0.008, gt=0.0, le=0.05, description="lip overhang along -x [m]")
     stop_width: float = Field(0.006, gt=0.0, le=0.05, description="end stop along x [m]")
     stiffness: float = Field(20000.0, gt=0.0, le=1e7, description="mount stiffness x, z [N/m]")
+    tilt_stiffness: float = Field(
+        3.0, gt=0.0, le=1e4, description="latch spring about y, the clip turns against it [N m/rad]"
+    )
     damping_ratio: float = Field(0.5, ge=0.0, le=5.0)
     mass: float = Field(0.3, gt=0.0, le=20.0, description="[kg]")
 
