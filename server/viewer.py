@@ -15,6 +15,7 @@ from viser.extras import ViserUrdf
 
 from controlcore.robots.kinematics import quat_wxyz
 from controlcore.runtime.runtime import Runtime
+from controlcore.sim.scene import LatchFixtureSpec
 
 log = logging.getLogger(__name__)
 
@@ -73,20 +74,31 @@ class SceneViewer:
             position=(plate.center[0], plate.center[1], plate.top_height - plate.thickness / 2),
         )
 
-        rail = spec.din_rail
-        if rail is not None:
-            thickness = 0.008
-            self.server.scene.add_box(
-                "/cell/din_rail", color=(190, 190, 180),
-                dimensions=(rail.width, rail.length, thickness),
-                position=(rail.center[0], rail.center[1], rail.top_height - thickness / 2),
-            )  # fmt: skip
-            self.server.scene.add_box(
-                "/cell/din_rail_stop", color=(170, 170, 160),
-                dimensions=(rail.stop_width, rail.length, rail.stop_height),
-                position=(rail.center[0] + rail.width / 2 - rail.stop_width / 2, rail.center[1],
-                          rail.top_height + rail.stop_height / 2),
-            )  # fmt: skip
+        for name, fixture in spec.fixtures().items():
+            self._add_fixture(name, fixture)
+
+    def _add_fixture(self, name: str, fixture: LatchFixtureSpec) -> None:
+        frame = fixture.frame()
+        wxyz = quat_wxyz(frame.rotation)
+        group = self.server.scene.add_frame(f"/cell/{name}", show_axes=False, wxyz=wxyz,
+                                            position=frame.translation)  # fmt: skip
+        del group
+        thickness, w = 0.008, fixture.width
+        self.server.scene.add_box(
+            f"/cell/{name}/rail", color=(190, 190, 180),
+            dimensions=(w, fixture.length, thickness), position=(0.0, 0.0, -thickness / 2),
+        )  # fmt: skip
+        self.server.scene.add_box(
+            f"/cell/{name}/stop", color=(170, 170, 160),
+            dimensions=(fixture.stop_width, fixture.length, fixture.stop_height),
+            position=(w / 2 - fixture.stop_width / 2, 0.0, fixture.stop_height / 2),
+        )  # fmt: skip
+        self.server.scene.add_box(
+            f"/cell/{name}/lip", color=(170, 170, 160),
+            dimensions=(fixture.lip_length, fixture.length, 0.003),
+            position=(w / 2 - fixture.stop_width - fixture.lip_length / 2, 0.0,
+                      fixture.lip_gap + 0.0015),
+        )  # fmt: skip
 
     def start(self) -> None:
         self._thread.start()

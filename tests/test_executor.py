@@ -96,3 +96,35 @@ def test_a_fails_on_event_fails_the_run_with_its_name() -> None:
     record = runtime.run_until_finished(runtime.submit(graph()).id, 20.0)  # nobody says go
     assert record.status is RunStatus.FAILED
     assert "too_long" in record.reason and "program.root.states.wait" in record.reason
+
+
+ASSEMBLIES = [
+    ("din_rail_clip.yaml", "din_rail", "snapped", 0),  # slides along world x
+    ("door_handle_insert.yaml", "door_lock", "stopped", 1),  # slides along world y
+]
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+@pytest.mark.parametrize(("program", "fixture", "final", "axis"), ASSEMBLIES)
+def test_assembly_programs_run_on_every_robot_from_one_file(
+    robot: str, program: str, fixture: str, final: str, axis: int
+) -> None:
+    runtime = Runtime(robot)
+    record = runtime.run_until_finished(runtime.submit(load(program)).id, 60.0)
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    assert [e["event"] for e in record.events] == [
+        "done", "contact", "done", "contact", "done", final, "done", "done"
+    ]  # fmt: skip
+    # the events came from contact: the tip stopped at the end stop, and the final torque
+    # turned the fixture's latch against its spring
+    spec = runtime.cell_spec.fixtures()[fixture]
+    rows, _ = runtime.telemetry.since(0)
+    slide_end = [e["t"] for e in record.events if e["event"] == "contact"][1]
+    row = rows[np.searchsorted(rows["t"], slide_end + record.started_at)]
+    stop_face = spec.frame().act(np.array([spec.width / 2 - spec.stop_width, 0.0, 0.0]))
+    half = np.asarray(runtime.profile.tool.tip)
+    front = row["tcp_position"][axis] + np.abs(row["tcp_rotation"][axis, :2]) @ half[:2]
+    assert abs(stop_face[axis] - front) < 0.002  # [m] the tip's front is at the stop face
+    latch = runtime.cell.model.joint(f"{fixture}_latch")
+    angle = float(runtime.cell.data.qpos[latch.qposadr[0]])
+    assert abs(angle) > 0.05  # [rad] the latch spring gives the torque that ends the program

@@ -17,7 +17,7 @@ import numpy as np
 from controlcore.errors import ConfigurationError
 from controlcore.robots.description import RobotDescription
 from controlcore.robots.profile import RobotProfile
-from controlcore.sim.fixtures import PLATE_JOINT, add_din_rail, add_plate
+from controlcore.sim.fixtures import PLATE_JOINT, add_latch_fixture, add_plate
 from controlcore.sim.scene import CellSpec
 
 TOOL_BODY = "tool"
@@ -76,8 +76,8 @@ def _add_cell(spec: mujoco.MjSpec, profile: RobotProfile, cell: CellSpec) -> Non
     )
 
     add_plate(world, cell.plate, _ENV_BITS, _STIFF_CONTACT)
-    if cell.din_rail is not None:
-        add_din_rail(world, cell.din_rail, _ENV_BITS, _STIFF_CONTACT)
+    for name, fixture in cell.fixtures().items():
+        add_latch_fixture(world, name, fixture, _ENV_BITS, _STIFF_CONTACT)
 
     flange = spec.body(profile.flange_frame)
     if flange is None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pinocchio as pin
 from pydantic import BaseModel, ConfigDict, Field
@@ -21,28 +23,42 @@ class PlateSpec(BaseModel):
     mass: float = Field(0.3, gt=0.0, le=20.0, description="moving plate mass [kg]")
 
 
-class DinRailSpec(BaseModel):
-    """A top-hat rail (35 mm) along y on a compliant mount, with an end stop at +x: a clip
-    slid along +x on it goes under the stop's lip and hits the stop; turned about -y while
-    seated, it is caught between lip and rail and turns the rail's latch against a spring, so
-    the torque about y rises until the clip snaps."""
+class LatchFixtureSpec(BaseModel):
+    """A seat for a clip or a handle: a 35 mm wide rail along its local y axis on a compliant
+    mount, with an end stop and a lip at its local +x end, on a latch spring about its local y.
+
+    A tip slid along +x on the rail goes under the lip and hits the stop (a force along x);
+    turned about -y while seated, it is caught between lip and rail and turns the latch against
+    its spring, so the torque about y rises until it snaps. ``yaw`` turns the whole fixture
+    about the world z axis: 0 gives the DIN rail (slide along x, snap about y), pi/2 the door
+    lock slot (slide along y, pivot about x).
+    """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    center: tuple[float, float] = Field((0.45, 0.25), description="rail centre x, y [m]")
-    width: float = Field(0.035, gt=0.0, le=0.1, description="along x [m]")
-    length: float = Field(0.2, gt=0.0, le=1.0, description="along y [m]")
+    center: tuple[float, float] = Field(description="centre of the top surface x, y [m]")
+    yaw: float = Field(0.0, ge=-math.pi, le=math.pi, description="about world z [rad]")
+    width: float = Field(0.035, gt=0.0, le=0.1, description="along local x [m]")
+    length: float = Field(0.2, gt=0.0, le=1.0, description="along local y [m]")
     top_height: float = Field(0.06, gt=0.0, le=1.0, description="top surface z at rest [m]")
     stop_height: float = Field(0.018, gt=0.0, le=0.05, description="end stop above the top [m]")
-    lip_gap: float = Field(0.013, gt=0.0, le=0.05, description="rail top to the lip's underside [m]")
-    lip_length: float = Field(0.008, gt=0.0, le=0.05, description="lip overhang along -x [m]")
     stop_width: float = Field(0.006, gt=0.0, le=0.05, description="end stop along x [m]")
+    lip_gap: float = Field(
+        0.013, gt=0.0, le=0.05, description="rail top to the lip's underside [m]"
+    )
+    lip_length: float = Field(0.008, gt=0.0, le=0.05, description="lip overhang along -x [m]")
     stiffness: float = Field(20000.0, gt=0.0, le=1e7, description="mount stiffness x, z [N/m]")
     tilt_stiffness: float = Field(
-        3.0, gt=0.0, le=1e4, description="latch spring about y, the clip turns against it [N m/rad]"
+        3.0, gt=0.0, le=1e4, description="latch spring about y, the tip turns against it [N m/rad]"
     )
     damping_ratio: float = Field(0.5, ge=0.0, le=5.0)
     mass: float = Field(0.3, gt=0.0, le=20.0, description="[kg]")
+
+    def frame(self) -> pin.SE3:
+        """Top surface centre, axes turned by ``yaw`` (local x: the sliding direction)."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        return pin.SE3(rotation, np.array([self.center[0], self.center[1], self.top_height]))
 
 
 class TableSpec(BaseModel):
@@ -64,14 +80,11 @@ def plate_frame(cell: CellSpec) -> pin.SE3:
 
 
 def cell_frames(cell: CellSpec) -> dict[str, pin.SE3]:
-    """The object frames a cell offers programs besides the world: ``plate`` and, if there
-    is one, ``din_rail`` (top surface centre, world-aligned)."""
+    """The object frames a cell offers programs besides the world: ``plate`` and one per
+    fixture (``din_rail``, ``door_lock``: top surface centre, x along the sliding direction)."""
     frames = {"plate": plate_frame(cell)}
-    rail = cell.din_rail
-    if rail is not None:
-        frames["din_rail"] = pin.SE3(
-            np.eye(3), np.array([rail.center[0], rail.center[1], rail.top_height])
-        )
+    for name, fixture in cell.fixtures().items():
+        frames[name] = fixture.frame()
     return frames
 
 
@@ -82,7 +95,8 @@ class CellSpec(BaseModel):
 
     table: TableSpec = TableSpec()
     plate: PlateSpec = PlateSpec()
-    din_rail: DinRailSpec | None = DinRailSpec()
+    din_rail: LatchFixtureSpec | None = LatchFixtureSpec(center=(0.45, 0.25))
+    door_lock: LatchFixtureSpec | None = LatchFixtureSpec(center=(0.45, -0.25), yaw=math.pi / 2)
     physics_dt: float = Field(0.001, gt=0.0, le=0.001, description="physics step [s] (>= 1 kHz)")
     link_collisions: bool = Field(
         False,
@@ -90,3 +104,8 @@ class CellSpec(BaseModel):
         "costs about a third of the physics time",
     )
     seed: int = Field(0, description="seed of the sensor noise")
+
+    def fixtures(self) -> dict[str, LatchFixtureSpec]:
+        """The latch fixtures present, by name."""
+        named = {"din_rail": self.din_rail, "door_lock": self.door_lock}
+        return {name: f for name, f in named.items() if f is not None}
