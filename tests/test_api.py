@@ -80,10 +80,11 @@ def test_stream_frames_follow_a_running_program(client: TestClient) -> None:
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
         frames = [ws.receive_json() for _ in range(10)]
     running = [f for f in frames if f["run"] == {"id": run_id, "status": "running"}]
-    assert running
-    # the solve report shows how well each constraint is met
-    assert [c["name"] for c in running[-1]["constraints"]] == ["move_to"]
-    assert running[-1]["constraints"][0]["residual"] < 1e-6
+    # the solve report shows how well each constraint is met (from the run's first solve on)
+    solved = [f for f in running if f["constraints"]]
+    assert solved
+    assert [c["name"] for c in solved[-1]["constraints"]] == ["move_to"]
+    assert solved[-1]["constraints"][0]["residual"] < 1e-6
     wait_final(client, run_id)
 
 

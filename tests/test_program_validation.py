@@ -8,12 +8,13 @@ import pytest
 
 from controlcore.errors import ProgramError
 from controlcore.itasc import FrameRegistry
+from controlcore.sim.scene import CellSpec, cell_frames
 from controlcore.skills.document import ProgramDocument
 from controlcore.skills.plan import plan_program
 from controlcore.skills.prototypes import SkillLibrary
 
 LIBRARY = SkillLibrary.load()
-FRAMES = FrameRegistry({"plate": FrameRegistry().resolve("world", "tcp").pose}).names()
+FRAMES = FrameRegistry(cell_frames(CellSpec())).names()
 
 
 def plan(doc: dict[str, Any]) -> None:
@@ -32,7 +33,7 @@ BAD_VALUES = [
     (contact(direction="-z", sped=0.1), "program.root.values.sped",
      "no parameter 'sped'; known: .*speed"),
     (contact(direction="-z", frame="tabel"), "program.root.values.frame",
-     "unknown frame 'tabel'; known: world, plate, entry"),
+     "unknown frame 'tabel'; known: world, plate, din_rail, door_lock, entry"),
     ({"root": SLIDE}, "program.root.values.press_force", "required parameter"),
     ({"root": {"skill": "wiggle"}}, "program.root.skill", "unknown skill 'wiggle'"),
 ]  # fmt: skip
