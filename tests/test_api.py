@@ -76,7 +76,8 @@ def test_stream_delivers_joint_pose_and_wrench_frames(client: TestClient) -> Non
 
 
 def test_stream_frames_follow_a_running_program(client: TestClient) -> None:
-    run_id = client.post("/api/v1/runs", json=MOVE).json()["id"]
+    elsewhere = {"program": {"target": {"position": [0.40, -0.15, 0.30], "rpy": [3.14159, 0, 0]}}}
+    run_id = client.post("/api/v1/runs", json=elsewhere).json()["id"]  # away from where it is
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
         frames = [ws.receive_json() for _ in range(10)]
     running = [f for f in frames if f["run"] == {"id": run_id, "status": "running"}]
@@ -187,6 +188,20 @@ def test_a_program_document_runs_over_rest_and_reports_its_events(client: TestCl
     run = wait_final(client, response.json()["id"], timeout=30.0)
     assert run["status"] == "succeeded", run["reason"]
     assert [e["event"] for e in run["events"]] == ["contact", "done"]
+
+
+def test_the_stream_shows_the_monitors_of_a_running_program(client: TestClient) -> None:
+    wait = {"name": "wait", "kind": "concurrency", "children": [{"skill": "hold_pose"}],
+            "monitors": [{"kind": "duration", "event": "waited", "seconds": 2.0}],
+            "ends_on": ["waited"]}  # fmt: skip
+    program = {"kind": "program", "name": "wait", "skills": [wait], "root": {"skill": "wait"}}
+    run_id = client.post("/api/v1/runs", json={"program": program}).json()["id"]
+    with client.websocket_connect("/api/v1/stream?rate=100") as ws:
+        frames = [ws.receive_json() for _ in range(10)]
+    ours = [f for f in frames if f["run"] and f["run"]["id"] == run_id]
+    values = [m["value"] for f in ours for m in f["monitors"] if m["value"] is not None]
+    assert len(values) >= 2 and values == sorted(values)  # the elapsed time, rising
+    wait_final(client, run_id, timeout=30.0)
 
 
 def test_an_invalid_program_document_names_the_nested_field(client: TestClient) -> None:

@@ -128,3 +128,21 @@ def test_assembly_programs_run_on_every_robot_from_one_file(
     latch = runtime.cell.model.joint(f"{fixture}_latch")
     angle = float(runtime.cell.data.qpos[latch.qposadr[0]])
     assert abs(angle) > 0.05  # [rad] the latch spring gives the torque that ends the program
+
+
+def test_a_position_reached_monitor_ends_a_move() -> None:
+    runtime = Runtime("panda")
+    start = runtime.kinematics.forward(np.asarray(runtime.profile.home), "tcp").translation
+    goal = [float(start[0]), float(start[1]), float(start[2]) - 0.05]
+    slide = {"name": "lower_5cm", "kind": "concurrency",
+             "children": [{"skill": "move", "values": {"axis": "-z", "speed": 0.05}},
+                          {"skill": "hold_pose", "priority": 1}],
+             "monitors": [{"kind": "position_reached", "event": "there", "position": goal,
+                           "threshold": 0.002}],
+             "ends_on": ["there"]}  # fmt: skip
+    doc = ProgramDocument.model_validate({"name": "lower", "skills": [slide],
+                                          "root": {"skill": "lower_5cm"}})  # fmt: skip
+    record = runtime.run_until_finished(runtime.submit(doc).id, 10.0)
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    assert [e["event"] for e in record.events] == ["there", "done"]
+    assert abs(record.events[0]["t"] - (0.05 - 0.002) / 0.05) < 0.15  # [s] 5 cm at 5 cm/s

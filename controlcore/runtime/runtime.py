@@ -169,6 +169,13 @@ class Runtime:
         """Fail the active run with ``reason`` and command standstill (control thread only)."""
         self._finish(RunStatus.FAILED, reason)
 
+    def active_monitors(self) -> list[tuple[str, str, float]]:
+        """(path, event, current value) of the active program's monitors (any thread)."""
+        active = self._active
+        if active is None or not isinstance(active.skill, ProgramExecutor):
+            return []
+        return active.skill.monitor_values()
+
     def active_solve(self) -> tuple[str, Resolution | None] | None:
         """Id and last resolution of the active run, read together (safe from any thread)."""
         active = self._active

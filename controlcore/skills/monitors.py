@@ -5,7 +5,7 @@ threshold: force and torque thresholds along a signed axis of a frame (the wrenc
 exerts, after tool-gravity compensation, low-pass filtered and required on several
 consecutive samples, so sensor noise does not fire them), a duration, a control error below
 a threshold, an external event set through the API, and a fault when the contact force
-exceeds a limit.
+exceeds a limit; position / orientation reached within a tolerance.
 """
 
 from __future__ import annotations
@@ -14,6 +14,10 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
+import numpy as np
+
+from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
+from controlcore.itasc.features.position import PositionFeature
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.robots.kinematics import RobotKinematics
@@ -103,6 +107,24 @@ def build_monitor(
             return count[0] >= FORCE_CONFIRM_SAMPLES
 
         return Monitor(name, event, along, above)
+    if kind in ("position_reached", "orientation_reached"):
+        frame = frames.resolve(fields.get("frame") or "world", tool)
+        tolerance = float(fields["threshold"])
+        if kind == "position_reached":
+            position = PositionFeature(tool, frame)
+            target = np.asarray(fields["position"])
+
+            def distance(i: MonitorInput) -> float:
+                d = position.value(i.kinematics, i.measurement) - target
+                return math.sqrt(float(d @ d))
+        else:
+            orientation = OrientationFeature(tool, frame, rpy_matrix(*fields["rpy"]))
+
+            def distance(i: MonitorInput) -> float:
+                d = orientation.value(i.kinematics, i.measurement)
+                return math.sqrt(float(d @ d))
+
+        return Monitor(name, event, distance, lambda v: v <= tolerance)
     if kind == "duration":
         seconds = float(fields["seconds"])
         return Monitor(name, event, lambda i: i.elapsed, lambda v: v >= seconds)

@@ -232,12 +232,14 @@ class _Planner:
     def monitor(self, spec: dict[str, Any], scope: dict[str, Any], path: str) -> MonitorPlan:
         kind = spec["kind"]
         fields: dict[str, Any] = {}
-        for key in ("axis", "frame", "threshold", "seconds", "constraint"):
+        for key in ("axis", "frame", "threshold", "seconds", "constraint", "position", "rpy"):
             if spec.get(key) is not None:
                 fields[key] = substitute(spec[key], scope, f"{path}.{key}")
         needs = {
             "force_threshold": ("axis", "threshold"),
             "torque_threshold": ("axis", "threshold"),
+            "position_reached": ("position", "threshold"),
+            "orientation_reached": ("rpy", "threshold"),
             "duration": ("seconds",),
             "control_error": ("constraint", "threshold"),
             "external": (),
@@ -251,6 +253,17 @@ class _Planner:
                 isinstance(fields[key], bool) or not isinstance(fields[key], int | float)
             ):
                 raise ProgramError(f"{path}.{key}", f"needs a number, got {fields[key]!r}")
+        for key in ("position", "rpy"):
+            if key in fields:
+                value = fields[key]
+                ok = (
+                    isinstance(value, list | tuple)
+                    and len(value) == 3
+                    and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+                )
+                if not ok:
+                    raise ProgramError(f"{path}.{key}", f"needs three numbers, got {value!r}")
+                fields[key] = tuple(float(v) for v in value)
         if "axis" in fields:
             known = LINEAR_AXES if kind == "force_threshold" else ROTATION_AXES
             axis = fields["axis"]

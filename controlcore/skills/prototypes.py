@@ -46,6 +46,8 @@ Kind = Literal[
 MONITOR_KINDS = (
     "force_threshold",
     "torque_threshold",
+    "position_reached",
+    "orientation_reached",
     "duration",
     "control_error",
     "external",
@@ -69,12 +71,17 @@ class MonitorSpec(_Model):
     """A condition on a signal that fires ``event``. Fields hold values or ``$param``."""
 
     kind: Literal[
-        "force_threshold", "torque_threshold", "duration", "control_error", "external", "fault"
-    ]
+        "force_threshold", "torque_threshold", "position_reached", "orientation_reached",
+        "duration", "control_error", "external", "fault",
+    ]  # fmt: skip
     event: str = Field(min_length=1)
     axis: str | None = Field(None, description="force/torque: signed axis of the frame")
     frame: str | None = Field(None, description="force/torque: object frame (default world)")
-    threshold: Any = Field(None, description="[N], [N m], control error, or maximum force")
+    threshold: Any = Field(
+        None, description="[N], [N m], control error, maximum force, or tolerance [m], [rad]"
+    )
+    position: Any = Field(None, description="position_reached: [x, y, z] in the frame [m]")
+    rpy: Any = Field(None, description="orientation_reached: roll, pitch, yaw in the frame")
     seconds: Any = Field(None, description="duration [s]")
     constraint: str | None = Field(None, description="control_error: the child skill's name")
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 from typing import Annotated
 
 from fastapi import APIRouter, Query, WebSocket, WebSocketDisconnect
@@ -17,7 +18,11 @@ router = APIRouter(tags=["stream"])
 
 
 def frame(
-    sample: Sample, run_id: str | None, run_status: str | None, report: SolveReport | None
+    sample: Sample,
+    run_id: str | None,
+    run_status: str | None,
+    report: SolveReport | None,
+    monitors: list[tuple[str, str, float]],
 ) -> str:
     return json.dumps(
         {
@@ -38,6 +43,10 @@ def frame(
                 for t in (report.tasks if report is not None else ())
             ],
             "run": None if run_id is None else {"id": run_id, "status": run_status},
+            "monitors": [
+                {"path": path, "event": event, "value": value if math.isfinite(value) else None}
+                for path, event, value in monitors
+            ],
         }
     )
 
@@ -64,7 +73,8 @@ async def stream(
                 status = runtime.run(run_id).status.value if run_id is not None else None
                 resolution = solve[1] if solve is not None else None
                 report = resolution.report if resolution is not None else None
-                await websocket.send_text(frame(sample, run_id, status, report))
+                monitors = runtime.active_monitors()
+                await websocket.send_text(frame(sample, run_id, status, report, monitors))
             await asyncio.sleep(period)
     except WebSocketDisconnect:
         return
