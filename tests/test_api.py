@@ -229,3 +229,20 @@ def test_the_library_and_the_program_schema_are_served(client: TestClient) -> No
     assert client.get("/api/v1/skills/wiggle").status_code == 404
     schema = client.get("/api/v1/schema/program").json()
     assert "ProgramDocument" in str(schema) and "MoveToProgram" in str(schema)
+
+
+def test_an_external_event_reaches_the_running_program(client: TestClient) -> None:
+    wait = {"name": "wait_go", "kind": "concurrency", "children": [{"skill": "hold_pose"}],
+            "monitors": [{"kind": "external", "event": "go"}], "ends_on": ["go"]}  # fmt: skip
+    program = {"kind": "program", "name": "wait", "skills": [wait], "root": {"skill": "wait_go"},
+               "timeout": 30.0}  # fmt: skip
+    run_id = client.post("/api/v1/runs", json={"program": program}).json()["id"]
+    assert client.post(f"/api/v1/runs/{run_id}/events/Bad-Name").status_code == 422
+    deadline = time.monotonic() + 10.0
+    while client.get(f"/api/v1/runs/{run_id}").json()["status"] != "running":
+        assert time.monotonic() < deadline
+        time.sleep(0.02)
+    assert client.post(f"/api/v1/runs/{run_id}/events/go").status_code == 202
+    run = wait_final(client, run_id)
+    assert run["status"] == "succeeded" and [e["event"] for e in run["events"]] == ["go", "done"]
+    assert client.post(f"/api/v1/runs/{run_id}/events/go").status_code == 409

@@ -146,3 +146,87 @@ def test_a_position_reached_monitor_ends_a_move() -> None:
     assert record.status is RunStatus.SUCCEEDED, record.reason
     assert [e["event"] for e in record.events] == ["there", "done"]
     assert abs(record.events[0]["t"] - (0.05 - 0.002) / 0.05) < 0.15  # [s] 5 cm at 5 cm/s
+
+
+def run(doc: dict[str, Any], robot: str = "ur5", max_time: float = 30.0,
+        signals: tuple[tuple[int, str], ...] = ()) -> Any:  # fmt: skip
+    runtime = Runtime(robot)
+    run_id = runtime.submit(ProgramDocument.model_validate({"name": "t", **doc})).id
+    for ticks, event in signals:
+        for _ in range(ticks):
+            runtime.step()
+        runtime.signal(event)
+    return runtime.run_until_finished(run_id, max_time)
+
+
+def test_a_finished_sequence_inside_a_concurrency_stays_quiet() -> None:
+    reach = {
+        "name": "reach",
+        "kind": "sequence",
+        "children": [{"skill": "move_to", "values": {"position": [0.45, 0.1, 0.3]}}],
+    }
+    both = {
+        "name": "both",
+        "kind": "concurrency",
+        "children": [{"skill": "reach"}, {"skill": "hold_pose", "priority": 1}],
+        "monitors": [{"kind": "duration", "event": "t", "seconds": 4.0}],
+        "ends_on": ["t"],
+    }
+    record = run({"skills": [reach, both], "root": {"skill": "both"}})  # fmt: skip
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    events = [(e["path"].removeprefix("program.root"), e["event"]) for e in record.events]
+    assert events == [(".children[0].children[0]", "done"), (".children[0]", "done"),
+                      ("", "t"), ("", "done")]  # fmt: skip
+
+
+def test_a_control_error_monitor_watches_its_child() -> None:
+    near = {"name": "near", "kind": "concurrency",
+            "children": [{"skill": "move_to", "values": {"position": [0.45, 0.1, 0.3]}},
+                         {"skill": "hold_pose", "priority": 1}],
+            "monitors": [{"kind": "control_error", "event": "close", "constraint": "move_to",
+                          "threshold": 0.05}], "ends_on": ["close"]}  # fmt: skip
+    record = run({"skills": [near], "root": {"skill": "near"}})
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    assert record.events[0]["event"] == "close"  # before move_to is done (at 1 mm)
+
+
+def test_an_external_event_counts_only_for_skills_entered_before_it() -> None:
+    wait = {
+        "name": "wait_go",
+        "kind": "concurrency",
+        "children": [{"skill": "hold_pose"}],
+        "monitors": [
+            {"kind": "external", "event": "go"},
+            {"kind": "duration", "event": "too_long", "seconds": 2.0},
+        ],
+        "ends_on": ["go"],
+        "fails_on": ["too_long"],
+    }
+    twice = {"name": "twice", "kind": "sequence",
+             "children": [{"skill": "wait_go"},
+                          {"skill": "move_to", "values": {"position": [0.45, 0.1, 0.3]}},
+                          {"skill": "wait_go"}]}  # fmt: skip
+    record = run({"skills": [wait, twice], "root": {"skill": "twice"}}, signals=((50, "go"),))
+    assert record.status is RunStatus.FAILED  # the second wait needs a go of its own
+    assert "program.root.children[2]: event 'too_long'" in record.reason
+
+
+def test_a_monitor_in_the_entry_frame_measures_from_the_entry_pose() -> None:
+    lower = {"name": "lower", "kind": "concurrency",
+             "children": [{"skill": "move", "values": {"axis": "-z", "speed": 0.05}},
+                          {"skill": "hold_pose", "priority": 1}],
+             "monitors": [{"kind": "position_reached", "event": "down", "frame": "entry",
+                           "position": [0.0, 0.0, 0.02], "threshold": 0.002}],
+             "ends_on": ["down"]}  # fmt: skip
+    # the entry frame is the tool's pose at entry: its z axis points down, along the motion
+    record = run({"skills": [lower], "root": {"skill": "lower"}}, robot="panda")
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    assert 0.25 < record.events[0]["t"] < 0.55  # 18-22 mm at 50 mm/s, plus the servo lag
+
+
+def test_priority_paths_of_different_depth_share_levels() -> None:
+    from controlcore.skills.executor import _ranks
+
+    ranks = _ranks({(0,), (0, 0), (0, 1), (1,)})
+    assert ranks[(0,)] == ranks[(0, 0)] == 0  # declared 0 inside a 0: the same level
+    assert ranks[(0, 1)] == 1 and ranks[(1,)] == 2

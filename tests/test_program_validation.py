@@ -116,3 +116,85 @@ def test_the_example_programs_are_valid() -> None:
         data = yaml.safe_load(path.read_text())
         if data.get("kind") == "program":
             plan_program(ProgramDocument.model_validate(data), LIBRARY, FRAMES)
+
+
+def wrap(children: list[dict[str, Any]], **extra: Any) -> dict[str, Any]:
+    """A program-local concurrency around ``children`` that ends after a while."""
+    skill = {"name": "c", "kind": "concurrency", "children": children,
+             "monitors": [{"kind": "duration", "event": "t", "seconds": 1.0}], "ends_on": ["t"],
+             **extra}  # fmt: skip
+    return local(skill)
+
+
+REFUSED = [
+    # an axis passed down is checked again against the parameter it lands in
+    (local({"name": "m", "kind": "concurrency", "ends_on": ["t"],
+            "parameters": {"d": {"type": "axis", "visibility": "required"}},
+            "children": [{"skill": "move", "values": {"axis": "x", "speed": "$d"}}],
+            "monitors": [{"kind": "duration", "event": "t", "seconds": 1.0}]}, {"d": "-z"}),
+     "program.root.children[0].values.speed", "needs a number"),
+    (wrap([{"skill": "push", "values": {"axis": "ry", "force": 1.0}}]),
+     "program.root.children[0].values.axis", "not an axis"),
+    # an elementary kind needs its parameters
+    ({"skills": [{"name": "bad_push", "kind": "push",
+                  "parameters": {"axis": {"type": "axis"}, "force": {"type": "text"}}}],
+      "root": {"skill": "bad_push", "values": {"axis": "z", "force": "hard"}}},
+     "program.root.skill", "needs a parameter 'force' of type number"),
+    (wrap([{"skill": "hold_pose"}], monitors=[{"kind": "control_error", "event": "ok",
+                                               "constraint": "push", "threshold": 0.1}],
+          ends_on=["ok"]),
+     "program.root.monitors[0].constraint", "exactly one elementary child; children: hold_pose"),
+    (wrap([{"skill": "hold_pose"}], ends_on=["done"]), "program.root.ends_on",
+     "what a skill reports"),
+    (wrap([{"skill": "hold_pose"}], monitors=[{"kind": "fault", "event": "f",
+                                               "threshold": float("nan")}], ends_on=["f"]),
+     "program.root.monitors[0].threshold", "finite"),
+    ({"skills": [{"name": "push", "prototype": "move"}], "root": {"skill": "push"}},
+     "program.skills[0].name", "is a library skill"),
+    (local({"name": "s", "kind": "sequence",
+            "children": [{"skill": "move_to", "priority": 2,
+                          "values": {"position": [0.4, 0, 0.3]}}]}),
+     "program.root.children[0].priority", "a sequence runs one child at a time"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("doc", "path", "reason"), REFUSED)
+def test_programs_that_would_misbehave_are_refused(
+    doc: dict[str, Any], path: str, reason: str
+) -> None:
+    with pytest.raises(ProgramError, match=reason) as info:
+        plan(doc)
+    assert info.value.field == path
+
+
+def test_state_graph_names_and_duplicate_transitions_are_refused() -> None:
+    lift = {"skill": "move_to", "values": {"position": [0.4, 0.0, 0.3]}}
+    named_outcome = graph(
+        states={"succeeded": lift}, initial="succeeded",
+        transitions=[{"source": "succeeded", "event": "done", "target": "failed"}],
+    )  # fmt: skip
+    with pytest.raises(ProgramError, match="is an outcome, not a state name"):
+        plan(named_outcome)
+    twice = graph(
+        states={"approach": {"skill": "move_into_contact", "values": {"direction": "-z"}}},
+        transitions=[{"source": "approach", "event": "contact", "target": "succeeded"},
+                     {"source": "approach", "event": "contact", "target": "failed"}],
+    )  # fmt: skip
+    with pytest.raises(ProgramError, match="already has a transition on 'contact'") as info:
+        plan(twice)
+    assert info.value.field == "program.root.transitions[1]"
+
+
+def test_a_program_that_expands_too_far_is_refused() -> None:
+    skills = [
+        {
+            "name": "s0",
+            "kind": "sequence",
+            "children": [{"skill": "move_to", "values": {"position": [0.4, 0.0, 0.3]}}],
+        }
+    ]
+    for i in range(1, 14):  # every level doubles the skill uses
+        skills.append({"name": f"s{i}", "kind": "sequence",
+                       "children": [{"skill": f"s{i - 1}"}, {"skill": f"s{i - 1}"}]})  # fmt: skip
+    with pytest.raises(ProgramError, match="more than 2000 skill uses"):
+        plan({"skills": skills, "root": {"skill": "s13"}})

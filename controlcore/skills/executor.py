@@ -3,7 +3,8 @@
 Every node has the lifecycle enter / tick / exit. A tick collects the active elementary skills
 (with their priority path) and evaluates the monitors; events are handled at the end of the
 tick, so a transition's new skills act from the next tick on (entered at this tick's state,
-which is what "hold the pose at entry" holds). ``tick`` never blocks.
+which is what "hold the pose at entry" holds). ``tick`` never blocks. Readers on other threads
+(stream, 3D view) get snapshots published at the end of each tick, never the live tree.
 """
 
 from __future__ import annotations
@@ -39,9 +40,9 @@ class _Tick:
 
     __slots__ = ("ctx", "events", "external", "tasks")
 
-    def __init__(self, ctx: TickContext, external: frozenset[str]) -> None:
+    def __init__(self, ctx: TickContext, external: tuple[tuple[str, float], ...]) -> None:
         self.ctx = ctx
-        self.external = external
+        self.external = external  # (event, run time raised) of every external event so far
         self.tasks: list[tuple[Priority, Task]] = []
         self.events: list[Event] = []
 
@@ -64,13 +65,15 @@ class Node:
             build_monitor(m.kind, m.path, m.event, m.fields, self.frames, self.tool)
             for m in self.plan.monitors
         ]
+        for m in self.monitors:
+            m.enter(ctx.kinematics)
 
     def exit(self) -> None:
         """Nothing to release by default."""
 
     def tick(self, tick: _Tick, priority: Priority) -> set[str]:
         """Collect active skills, evaluate monitors, handle events; returns the events this
-        node reports to its parent (its own monitors' events and ``done``)."""
+        node reports to its parent (its own monitors' events and ``done`` when it ends)."""
         raise NotImplementedError
 
     def errors(self) -> dict[str, Callable[[], float]]:
@@ -78,14 +81,9 @@ class Node:
 
     def _own_events(self, tick: _Tick) -> set[str]:
         ctx = tick.ctx
-        inputs = MonitorInput(
-            ctx.kinematics,
-            ctx.measurement,
-            ctx.dt,
-            ctx.t - self.entered_at,
-            tick.external,
-            self.errors(),
-        )
+        since_entry = frozenset(e for e, t in tick.external if t >= self.entered_at)
+        inputs = MonitorInput(ctx.kinematics, ctx.measurement, ctx.dt, ctx.t - self.entered_at,
+                              since_entry, self.errors())  # fmt: skip
         fired = set()
         for m in self.monitors:
             if m.update(inputs):
@@ -95,8 +93,14 @@ class Node:
         if failing:
             self.failed = f"{self.plan.path}: event {sorted(failing)[0]!r}"
         elif fired & self.plan.ends_on:
-            self.done = True
+            self._complete(tick, fired)
         return fired
+
+    def _complete(self, tick: _Tick, fired: set[str]) -> None:
+        if not self.done:
+            self.done = True
+            tick.events.append(Event(tick.ctx.t, self.plan.path, DONE))
+        fired.add(DONE)
 
     def active(self) -> list[Node]:
         """This node and its active descendants."""
@@ -104,6 +108,8 @@ class Node:
 
 
 class ElementaryNode(Node):
+    """Stays active after it completes (a reached move-to keeps holding its target)."""
+
     def __init__(self, plan: NodePlan, frames: FrameRegistry, tool: str) -> None:
         super().__init__(plan, frames, tool)
         self.skill: ElementarySkill | None = None
@@ -118,15 +124,12 @@ class ElementaryNode(Node):
         if skill is None:
             raise RuntimeError(f"{self.plan.path} ticked before it was entered")
         ctx = tick.ctx
-        tick.tasks.append(
-            (priority, skill.task(skill.constraint.task(ctx.kinematics, ctx.measurement, ctx.dt)))
-        )
+        task = skill.constraint.task(ctx.kinematics, ctx.measurement, ctx.dt)
+        tick.tasks.append((priority, skill.task(task)))
+        was_done = self.done
         fired = self._own_events(tick)
-        if skill.reached():
-            self.done = True
-        if self.done:
-            tick.events.append(Event(tick.ctx.t, self.plan.path, DONE))
-            fired.add(DONE)
+        if skill.reached() and not was_done:
+            self._complete(tick, fired)
         return fired
 
 
@@ -146,6 +149,8 @@ class SequenceNode(Node):
             self.children[self.index].exit()
 
     def tick(self, tick: _Tick, priority: Priority) -> set[str]:
+        if self.done:  # finished: nothing more to do (e.g. inside a concurrency)
+            return set()
         child = self.children[self.index]
         child_events = child.tick(tick, priority)
         fired = self._own_events(tick)
@@ -153,19 +158,15 @@ class SequenceNode(Node):
             self.failed = child.failed
         elif DONE in child_events:
             child.exit()
-            self.index += 1
-            if self.index == len(self.children):
-                self.done = True
+            if self.index + 1 == len(self.children):
+                self._complete(tick, fired)
             else:
+                self.index += 1
                 self.children[self.index].enter(tick.ctx)
-        if self.done:
-            tick.events.append(Event(tick.ctx.t, self.plan.path, DONE))
-            fired.add(DONE)
         return fired
 
     def active(self) -> list[Node]:
-        child = self.children[min(self.index, len(self.children) - 1)]
-        return [self, *child.active()]
+        return [self, *self.children[self.index].active()]
 
 
 class ConcurrencyNode(Node):
@@ -190,15 +191,13 @@ class ConcurrencyNode(Node):
         return out
 
     def tick(self, tick: _Tick, priority: Priority) -> set[str]:
+        if self.done:
+            return set()
         for c in self.children:
             c.tick(tick, (*priority, c.plan.priority))
             if c.failed:
                 self.failed = c.failed
-        fired = self._own_events(tick)
-        if self.done:
-            tick.events.append(Event(tick.ctx.t, self.plan.path, DONE))
-            fired.add(DONE)
-        return fired
+        return self._own_events(tick)
 
     def active(self) -> list[Node]:
         return [self, *(n for c in self.children for n in c.active())]
@@ -216,37 +215,36 @@ class StateGraphNode(Node):
         self.states[self.current].enter(ctx)
 
     def exit(self) -> None:
-        if self.current in self.states:
+        if not self.done:
             self.states[self.current].exit()
 
     def tick(self, tick: _Tick, priority: Priority) -> set[str]:
+        if self.done:
+            return set()
         state = self.states[self.current]
         events = state.tick(tick, priority)
         fired = self._own_events(tick)
         if state.failed:
             self.failed = state.failed
             return fired
-        for event in sorted(events):  # deterministic if several fire in one tick
-            target = self.plan.transitions.get((self.current, event))
-            if target is None:
+        for source, event, target in self.plan.transitions:  # in the order they are declared
+            if source != self.current or event not in events:
                 continue
             state.exit()
             if target == "failed":
                 self.failed = f"{state.plan.path}: event {event!r} leads to 'failed'"
             elif target == "succeeded":
-                self.current, self.done = "", True
+                self._complete(tick, fired)
             else:
                 self.current = target
                 self.states[target].enter(tick.ctx)
             break
-        if self.done:
-            tick.events.append(Event(tick.ctx.t, self.plan.path, DONE))
-            fired.add(DONE)
         return fired
 
     def active(self) -> list[Node]:
-        state = self.states.get(self.current)
-        return [self, *(state.active() if state is not None else [])]
+        if self.done:
+            return [self]
+        return [self, *self.states[self.current].active()]
 
 
 def make_node(plan: NodePlan, frames: FrameRegistry, tool: str) -> Node:
@@ -259,6 +257,16 @@ def make_node(plan: NodePlan, frames: FrameRegistry, tool: str) -> Node:
     return ElementaryNode(plan, frames, tool)
 
 
+def _ranks(paths: set[Priority]) -> dict[Priority, int]:
+    """Solver level of every priority path: paths padded with zeros to one length and ranked,
+    so a child at priority 0 of a priority-0 composite shares the level of its priority-0
+    siblings."""
+    width = max((len(p) for p in paths), default=0)
+    padded = {p: p + (0,) * (width - len(p)) for p in paths}
+    order = {key: rank for rank, key in enumerate(sorted(set(padded.values())))}
+    return {p: order[padded[p]] for p in paths}
+
+
 class ProgramExecutor:
     """Runs a :class:`ProgramPlan` as the runtime's active skill (the Skill protocol)."""
 
@@ -266,13 +274,17 @@ class ProgramExecutor:
         self.plan = plan
         self.root = make_node(plan.root, frames, tool)
         self.events: list[Event] = []
-        self._external: set[str] = set()
+        self._signals: list[str] = []  # raised since the last tick
+        self._external: list[tuple[str, float]] = []  # (event, run time) of all so far
         self.position_error = math.nan  # the run record reads these of move-to skills
         self.orientation_error = math.nan
+        self._monitor_snapshot: list[tuple[str, str, float]] = []
+        self._target_snapshot: pin.SE3 | None = None
 
     def signal(self, event: str) -> None:
-        """An external event (from the API), seen by ``external`` monitors from the next tick."""
-        self._external.add(event)
+        """An external event; it counts from the next tick on, for ``external`` monitors of
+        skills entered before it (control thread only; the runtime queues API calls)."""
+        self._signals.append(event)
 
     def enter(self, ctx: TickContext) -> None:
         self.root.enter(ctx)
@@ -281,28 +293,41 @@ class ProgramExecutor:
         self.root.exit()
 
     def tick(self, ctx: TickContext) -> TickResult:
-        tick = _Tick(ctx, frozenset(self._external))
+        if self._signals:
+            self._external.extend((e, ctx.t) for e in self._signals)
+            self._signals.clear()
+        tick = _Tick(ctx, tuple(self._external))
         self.root.tick(tick, ())
         self.events.extend(tick.events)
+        self._publish()
         if self.root.failed:
             return TickResult(SkillStatus.FAILED, (), self.root.failed)
         if self.root.done:
             return TickResult(SkillStatus.SUCCEEDED, ())
         if ctx.t > self.plan.timeout:
             return TickResult(SkillStatus.FAILED, (), f"timeout after {self.plan.timeout:.1f} s")
-        ranks = {key: rank for rank, key in enumerate(sorted({p for p, _ in tick.tasks}))}
+        ranks = _ranks({p for p, _ in tick.tasks})
         levels = group_by_priority([(ranks[p], task) for p, task in tick.tasks])
         return TickResult(SkillStatus.RUNNING, levels)
 
-    def target_pose(self) -> pin.SE3 | None:
-        """Target of the active move-to skill, if one is active (for the 3D view)."""
-        for node in self.root.active():
+    def _publish(self) -> None:
+        """Snapshots for readers on other threads (replaced whole, never mutated)."""
+        active = self.root.active()
+        self._monitor_snapshot = [(m.name, m.event, m.value) for n in active for m in n.monitors]
+        target = None
+        for node in active:
             if isinstance(node, ElementaryNode) and node.skill and node.plan.kind == "move_to":
-                frame = node.skill.constraint.feature.frame  # type: ignore[attr-defined]
-                position = frame.rotation @ node.skill.constraint.reference + frame.position
-                return pin.SE3(np.eye(3), position)
-        return None
+                constraint = node.skill.constraint
+                frame = constraint.feature.frame  # type: ignore[attr-defined]
+                rotation = frame.rotation @ constraint.feature.target_rotation  # type: ignore[attr-defined]
+                position = frame.rotation @ constraint.reference[:3] + frame.position
+                target = pin.SE3(np.asarray(rotation), np.asarray(position))
+        self._target_snapshot = target
+
+    def target_pose(self) -> pin.SE3 | None:
+        """Target of the active move-to skill, if any (for the 3D view; any thread)."""
+        return self._target_snapshot
 
     def monitor_values(self) -> list[tuple[str, str, float]]:
-        """(path, event, current value) of every monitor of the active nodes."""
-        return [(m.name, m.event, m.value) for n in self.root.active() for m in n.monitors]
+        """(path, event, value) of every active monitor at the last tick (any thread)."""
+        return self._monitor_snapshot

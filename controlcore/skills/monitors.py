@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from controlcore.itasc.features.base import Feature
 from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
 from controlcore.itasc.features.position import PositionFeature
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
@@ -49,12 +50,19 @@ class Monitor:
         event: str,
         signal: Callable[[MonitorInput], float],
         fires: Callable[[float], bool],
+        features: tuple[Feature, ...] = (),
     ) -> None:
         self.name = name
         self.event = event
         self._signal = signal
         self._fires = fires
+        self._features = features
         self.value = math.nan
+
+    def enter(self, kin: RobotKinematics) -> None:
+        """When the monitored skill is entered: capture entry frames."""
+        for feature in self._features:
+            feature.enter(kin)
 
     def update(self, inputs: MonitorInput) -> bool:
         self.value = self._signal(inputs)
@@ -79,7 +87,7 @@ class MonitorInput:
         self.measurement = measurement
         self.dt = dt  # control period [s]
         self.elapsed = elapsed  # time since the monitored skill was entered [s]
-        self.external = external  # external events raised since then
+        self.external = external  # external events raised since the skill was entered
         self.errors = errors  # control error of each child skill by name
 
 
@@ -106,25 +114,27 @@ def build_monitor(
             count[0] = count[0] + 1 if v >= threshold else 0
             return count[0] >= FORCE_CONFIRM_SAMPLES
 
-        return Monitor(name, event, along, above)
+        return Monitor(name, event, along, above, (feature,))
     if kind in ("position_reached", "orientation_reached"):
         frame = frames.resolve(fields.get("frame") or "world", tool)
         tolerance = float(fields["threshold"])
         if kind == "position_reached":
             position = PositionFeature(tool, frame)
             target = np.asarray(fields["position"])
+            watched: Feature = position
 
             def distance(i: MonitorInput) -> float:
                 d = position.value(i.kinematics, i.measurement) - target
                 return math.sqrt(float(d @ d))
         else:
             orientation = OrientationFeature(tool, frame, rpy_matrix(*fields["rpy"]))
+            watched = orientation
 
             def distance(i: MonitorInput) -> float:
                 d = orientation.value(i.kinematics, i.measurement)
                 return math.sqrt(float(d @ d))
 
-        return Monitor(name, event, distance, lambda v: v <= tolerance)
+        return Monitor(name, event, distance, lambda v: v <= tolerance, (watched,))
     if kind == "duration":
         seconds = float(fields["seconds"])
         return Monitor(name, event, lambda i: i.elapsed, lambda v: v >= seconds)

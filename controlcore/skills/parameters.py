@@ -38,8 +38,8 @@ class Axis(tuple[str, float]):
     @staticmethod
     def parse(value: str, known: tuple[str, ...]) -> Axis | None:
         text = value.strip()
-        sign = -1.0 if text.startswith("-") else 1.0
-        name = text.lstrip("+-")
+        sign = -1.0 if text[:1] == "-" else 1.0
+        name = text[1:] if text[:1] in "+-" and text else text
         return Axis((name, sign)) if name in known else None
 
 

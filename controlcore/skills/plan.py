@@ -15,7 +15,7 @@ from typing import Any
 
 from controlcore.errors import ProgramError
 from controlcore.skills.document import ProgramDocument
-from controlcore.skills.parameters import LINEAR_AXES, ROTATION_AXES, Axis, ParameterType
+from controlcore.skills.parameters import Axis, ParameterSpec, ParameterType
 from controlcore.skills.prototypes import (
     ResolvedSkill,
     SkillLibrary,
@@ -24,6 +24,7 @@ from controlcore.skills.prototypes import (
 )
 
 OUTCOMES = ("succeeded", "failed")
+MAX_NODES = 2000  # skill uses in one program, after expanding composites
 DONE = "done"
 
 
@@ -45,7 +46,7 @@ class NodePlan:
     children: tuple[NodePlan, ...] = ()
     states: dict[str, NodePlan] = field(default_factory=dict)
     initial: str | None = None
-    transitions: dict[tuple[str, str], str] = field(default_factory=dict)  # (state, event) -> to
+    transitions: tuple[tuple[str, str, str], ...] = ()  # (state, event, target), in order
     monitors: tuple[MonitorPlan, ...] = ()
     ends_on: frozenset[str] = frozenset()
     fails_on: frozenset[str] = frozenset()
@@ -56,7 +57,7 @@ class NodePlan:
         completes = (
             self.kind in ("move_to", "move_to_rotational", "sequence")
             or bool(self.ends_on)
-            or (self.kind == "state_graph" and "succeeded" in self.transitions.values())
+            or (self.kind == "state_graph" and any(t == "succeeded" for *_, t in self.transitions))
         )
         return own | ({DONE} if completes else set())
 
@@ -72,6 +73,15 @@ def plan_program(
     doc: ProgramDocument, library: SkillLibrary, frame_names: list[str]
 ) -> ProgramPlan:
     """Check ``doc`` completely against the library and the cell's frames."""
+    known = set(library.names())
+    for i, prototype in enumerate(doc.skills):
+        if prototype.name in known:
+            raise ProgramError(
+                f"program.skills[{i}].name",
+                f"{prototype.name!r} is a library skill; clone it under a new "
+                "name instead (prototype: " + prototype.name + ")",
+            )
+        known.add(prototype.name)
     skills = library.with_local(doc.skills)
     planner = _Planner(skills, frame_names)
     root = planner.node(doc.root, {}, "program.root")
@@ -83,8 +93,12 @@ class _Planner:
         self.library = library
         self.frames = frame_names
         self.depth = 0
+        self.count = 0
 
     def node(self, ref: SkillRef, scope: dict[str, Any], path: str) -> NodePlan:
+        self.count += 1
+        if self.count > MAX_NODES:
+            raise ProgramError(path, f"the program has more than {MAX_NODES} skill uses")
         self.depth += 1
         if self.depth > 32:
             raise ProgramError(path, "skills nest deeper than 32 levels (a recursive composite?)")
@@ -118,7 +132,9 @@ class _Planner:
                     + (f" [{spec.unit}]" if spec.unit else ""),
                 )
             value = merged[name]
-            checked[name] = value if isinstance(value, Axis) else spec.check(value, where)
+            if isinstance(value, Axis):  # passed down from a parent: check it again as text
+                value = ("-" if value[1] < 0 else "") + value[0]
+            checked[name] = spec.check(value, where)
             if spec.type is ParameterType.FRAME and checked[name] not in self.frames:
                 raise ProgramError(
                     where, f"unknown frame {checked[name]!r}; known: {', '.join(self.frames)}"
@@ -143,6 +159,7 @@ class _Planner:
             fails_on=frozenset(skill.fails_on),
         )
         if skill.elementary:
+            self.check_kind_parameters(skill, path)
             node = NodePlan(**common)  # type: ignore[arg-type]
             self.check_events(node, path)
             return node
@@ -152,7 +169,16 @@ class _Planner:
             children = tuple(
                 self.node(c, values, f"{path}.children[{i}]") for i, c in enumerate(skill.children)
             )
+            if skill.kind == "sequence":
+                for i, c in enumerate(skill.children):
+                    if c.priority != 0:
+                        raise ProgramError(
+                            f"{path}.children[{i}].priority",
+                            "priorities order the children of a concurrency; "
+                            "a sequence runs one child at a time",
+                        )
             node = NodePlan(**common, children=children)  # type: ignore[arg-type]
+            self.check_control_errors(node, path)
             if skill.kind == "concurrency" and not node.ends_on:
                 raise ProgramError(f"{path}.ends_on", "a concurrency needs an event that ends it")
             for i, child in enumerate(children):
@@ -171,6 +197,11 @@ class _Planner:
     ) -> NodePlan:
         if not skill.states:
             raise ProgramError(f"{path}.states", "a state graph needs at least one state")
+        for name in skill.states:
+            if name in OUTCOMES:
+                raise ProgramError(
+                    f"{path}.states.{name}", f"{name!r} is an outcome, not a state name"
+                )
         states = {
             name: self.node(ref, values, f"{path}.states.{name}")
             for name, ref in skill.states.items()
@@ -179,7 +210,7 @@ class _Planner:
             raise ProgramError(
                 f"{path}.initial", f"{skill.initial!r} is not a state; known: {', '.join(states)}"
             )
-        transitions: dict[tuple[str, str], str] = {}
+        transitions: list[tuple[str, str, str]] = []
         for i, t in enumerate(skill.transitions):
             where = f"{path}.transitions[{i}]"
             if t.source not in states:
@@ -198,11 +229,15 @@ class _Planner:
                     f"state {t.source!r} never fires {t.event!r}; it fires: "
                     f"{', '.join(sorted(possible)) or 'nothing'}",
                 )
-            transitions[(t.source, t.event)] = t.target
+            if any(src == t.source and ev == t.event for src, ev, _ in transitions):
+                raise ProgramError(
+                    where, f"state {t.source!r} already has a transition on {t.event!r}"
+                )
+            transitions.append((t.source, t.event, t.target))
         reachable, todo = {skill.initial}, deque([skill.initial])
         while todo:
             state = todo.popleft()
-            for (source, _), target in transitions.items():
+            for source, _, target in transitions:
                 if source == state and target in states and target not in reachable:
                     reachable.add(target)
                     todo.append(target)
@@ -213,71 +248,114 @@ class _Planner:
                 f"state {unreachable[0]!r} can never be reached from {skill.initial!r}",
             )
         for name in states:
-            if not any(source == name for source, _ in transitions):
+            if not any(source == name for source, _, _ in transitions):
                 raise ProgramError(
                     f"{path}.states.{name}", f"state {name!r} has no transition out of it"
                 )
-        node = NodePlan(**common, states=states, initial=skill.initial, transitions=transitions)
+        node = NodePlan(**common, states=states, initial=skill.initial,
+                        transitions=tuple(transitions))  # fmt: skip
         return node
 
     def check_events(self, node: NodePlan, path: str) -> None:
-        own = {m.event for m in node.monitors} | {DONE}
+        own = {m.event for m in node.monitors}
         for which, events in (("ends_on", node.ends_on), ("fails_on", node.fails_on)):
             for event in sorted(events):
+                if event == DONE:
+                    raise ProgramError(
+                        f"{path}.{which}",
+                        f"{DONE!r} is what a skill reports when it ends; list monitor events here",
+                    )
                 if event not in own:
                     raise ProgramError(
                         f"{path}.{which}", f"no monitor of skill {node.skill!r} fires {event!r}"
                     )
+        if node.kind != "concurrency":
+            for m in node.monitors:
+                if m.kind == "control_error":
+                    raise ProgramError(
+                        f"{m.path}.kind", "a control_error monitor watches a child of a concurrency"
+                    )
+
+    def check_control_errors(self, node: NodePlan, path: str) -> None:
+        children = [c.skill for c in node.children]
+        for m in node.monitors:
+            if m.kind != "control_error":
+                continue
+            name = m.fields["constraint"]
+            matches = [c for c in node.children if c.skill == name]
+            if len(matches) != 1 or matches[0].kind not in KIND_PARAMETERS:
+                raise ProgramError(
+                    f"{m.path}.constraint",
+                    f"{name!r} must name exactly one elementary child; children: "
+                    f"{', '.join(children)}",
+                )
+
+    def check_kind_parameters(self, skill: ResolvedSkill, path: str) -> None:
+        """An elementary kind needs its parameters, of their types (a clone may add more)."""
+        for name, kind in KIND_PARAMETERS[skill.kind].items():
+            spec = skill.parameters.get(name)
+            if spec is None or spec.type is not kind:
+                raise ProgramError(
+                    f"{path}.skill",
+                    f"skill {skill.name!r} of kind {skill.kind!r} "
+                    f"needs a parameter {name!r} of type {kind}",
+                )
 
     def monitor(self, spec: dict[str, Any], scope: dict[str, Any], path: str) -> MonitorPlan:
         kind = spec["kind"]
         fields: dict[str, Any] = {}
-        for key in ("axis", "frame", "threshold", "seconds", "constraint", "position", "rpy"):
-            if spec.get(key) is not None:
-                fields[key] = substitute(spec[key], scope, f"{path}.{key}")
-        needs = {
-            "force_threshold": ("axis", "threshold"),
-            "torque_threshold": ("axis", "threshold"),
-            "position_reached": ("position", "threshold"),
-            "orientation_reached": ("rpy", "threshold"),
-            "duration": ("seconds",),
-            "control_error": ("constraint", "threshold"),
-            "external": (),
-            "fault": ("threshold",),
-        }[kind]
-        for key in needs:
-            if key not in fields:
+        for key, field_spec in _monitor_fields(kind).items():
+            raw = spec.get(key)
+            if raw is None:
+                if key == "frame":
+                    continue
                 raise ProgramError(f"{path}.{key}", f"a {kind} monitor needs {key!r}")
-        for key in ("threshold", "seconds"):
-            if key in fields and (
-                isinstance(fields[key], bool) or not isinstance(fields[key], int | float)
-            ):
-                raise ProgramError(f"{path}.{key}", f"needs a number, got {fields[key]!r}")
-        for key in ("position", "rpy"):
-            if key in fields:
-                value = fields[key]
-                ok = (
-                    isinstance(value, list | tuple)
-                    and len(value) == 3
-                    and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
-                )
-                if not ok:
-                    raise ProgramError(f"{path}.{key}", f"needs three numbers, got {value!r}")
-                fields[key] = tuple(float(v) for v in value)
-        if "axis" in fields:
-            known = LINEAR_AXES if kind == "force_threshold" else ROTATION_AXES
-            axis = fields["axis"]
-            if not isinstance(axis, Axis):
-                axis = Axis.parse(axis, known) if isinstance(axis, str) else None
-            if axis is None or axis[0] not in known:
-                raise ProgramError(
-                    f"{path}.axis",
-                    f"{fields['axis']!r} is not one of {', '.join(known)} (with an optional sign)",
-                )
-            fields["axis"] = axis
+            value = substitute(raw, scope, f"{path}.{key}")
+            if isinstance(value, Axis):
+                value = ("-" if value[1] < 0 else "") + value[0]
+            fields[key] = field_spec.check(value, f"{path}.{key}")
         frame = fields.get("frame")
         if frame is not None and frame not in self.frames:
             raise ProgramError(
                 f"{path}.frame", f"unknown frame {frame!r}; known: {', '.join(self.frames)}"
             )
         return MonitorPlan(path, kind, spec["event"], fields)
+
+
+_NUMBER = ParameterSpec(type=ParameterType.NUMBER, minimum=0.0)
+_FRAME = ParameterSpec(type=ParameterType.FRAME)
+
+
+def _monitor_fields(kind: str) -> dict[str, ParameterSpec]:
+    """The fields each monitor kind reads, checked like parameters."""
+    linear = ParameterSpec(type=ParameterType.AXIS)
+    rotation = ParameterSpec(type=ParameterType.ROTATION_AXIS)
+    return {
+        "force_threshold": {"axis": linear, "threshold": _NUMBER, "frame": _FRAME},
+        "torque_threshold": {"axis": rotation, "threshold": _NUMBER, "frame": _FRAME},
+        "position_reached": {"position": ParameterSpec(type=ParameterType.VECTOR3),
+                             "threshold": _NUMBER, "frame": _FRAME},
+        "orientation_reached": {"rpy": ParameterSpec(type=ParameterType.RPY),
+                                "threshold": _NUMBER, "frame": _FRAME},
+        "duration": {"seconds": _NUMBER},
+        "control_error": {"constraint": ParameterSpec(type=ParameterType.TEXT),
+                          "threshold": _NUMBER},
+        "external": {},
+        "fault": {"threshold": _NUMBER},
+    }[kind]  # fmt: skip
+
+
+_T = ParameterType
+KIND_PARAMETERS: dict[str, dict[str, ParameterType]] = {
+    "move": {"axis": _T.AXIS, "speed": _T.NUMBER, "frame": _T.FRAME},
+    "move_rotational": {"axis": _T.ROTATION_AXIS, "speed": _T.NUMBER, "frame": _T.FRAME},
+    "move_to": {"position": _T.VECTOR3, "frame": _T.FRAME, "max_speed": _T.NUMBER,
+                "gain": _T.NUMBER, "tolerance": _T.NUMBER},
+    "move_to_rotational": {"rpy": _T.RPY, "frame": _T.FRAME, "max_speed": _T.NUMBER,
+                           "gain": _T.NUMBER, "tolerance": _T.NUMBER},
+    "push": {"axis": _T.AXIS, "force": _T.NUMBER, "gain": _T.NUMBER, "max_speed": _T.NUMBER,
+             "frame": _T.FRAME},
+    "push_rotational": {"axis": _T.ROTATION_AXIS, "torque": _T.NUMBER, "gain": _T.NUMBER,
+                        "max_speed": _T.NUMBER, "frame": _T.FRAME},
+    "hold_pose": {"gain": _T.NUMBER},
+}  # fmt: skip

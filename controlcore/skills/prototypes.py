@@ -43,17 +43,6 @@ Kind = Literal[
     "state_graph",
 ]
 
-MONITOR_KINDS = (
-    "force_threshold",
-    "torque_threshold",
-    "position_reached",
-    "orientation_reached",
-    "duration",
-    "control_error",
-    "external",
-    "fault",
-)
-
 
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)

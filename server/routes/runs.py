@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import re
 from typing import Annotated
 
-from fastapi import APIRouter, Depends, HTTPException, status
+from fastapi import APIRouter, Depends, HTTPException, Path, status
 
 from controlcore.errors import ProgramError, RuntimeStateError, UnknownNameError
 from server.schemas import RunCreate, RunOut
 from server.services import Services, get_services
 
 router = APIRouter(prefix="/runs", tags=["runs"])
+
+_INDEXED = re.compile(r"(.+)\[([0-9]{1,6})\]")
+EVENT_NAME = r"^[a-z][a-z0-9_]{0,63}$"
 
 ServicesDep = Annotated[Services, Depends(get_services)]
 
@@ -19,9 +23,11 @@ def program_error_detail(exc: ProgramError) -> list[dict[str, object]]:
     """A ProgramError in the shape of FastAPI's validation errors: ``loc`` names the field."""
     loc: list[str | int] = ["body"]
     for part in exc.field.split("."):  # "children[1]" -> "children", 1
-        name, _, rest = part.partition("[")
-        loc.append(name)
-        loc.extend(int(i) for i in rest.replace("]", " ").replace("[", " ").split() if i.isdigit())
+        match = _INDEXED.fullmatch(part)
+        if match is None:
+            loc.append(part)
+        else:
+            loc.extend([match[1], int(match[2])])
     return [{"loc": loc, "msg": exc.reason, "type": "value_error.program"}]
 
 
@@ -60,3 +66,21 @@ def stop_run(run_id: str, services: ServicesDep) -> RunOut:
         raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}") from exc
     except RuntimeStateError as exc:
         raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from exc
+
+
+@router.post("/{run_id}/events/{event}", status_code=status.HTTP_202_ACCEPTED)
+def raise_event(
+    run_id: str, event: Annotated[str, Path(pattern=EVENT_NAME)], services: ServicesDep
+) -> RunOut:
+    """Raise an external event for a running program (``external`` monitors see it from the
+    next control tick). 409 unless the run is the active one."""
+    runtime = services.runtime
+    try:
+        record = runtime.run(run_id)
+    except UnknownNameError as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, f"no run {run_id!r}") from exc
+    if runtime.active_run_id != run_id:
+        raise HTTPException(status.HTTP_409_CONFLICT, f"run {run_id} is {record.status.value}, "
+                                                      "not the running one")  # fmt: skip
+    runtime.signal(event)
+    return RunOut.of(record)
