@@ -1,5 +1,6 @@
 """F/T signal processing between the sensor and the constraints."""
 
+from controlcore.sensing.filters import FilteredDerivative, LowPass
 from controlcore.sensing.tool_gravity import GRAVITY, ToolGravity
 
-__all__ = ["GRAVITY", "ToolGravity"]
+__all__ = ["GRAVITY", "FilteredDerivative", "LowPass", "ToolGravity"]

@@ -14,8 +14,12 @@ from typing import Any
 
 import numpy as np
 
+from controlcore.controllers.base import Controller
 from controlcore.controllers.feedforward import FeedforwardController
+from controlcore.controllers.impedance import ImpedanceController
+from controlcore.controllers.ppc import PPCController, PPCParameters
 from controlcore.controllers.proportional import ProportionalController
+from controlcore.controllers.signed import PressingDirection
 from controlcore.itasc.constraint import Constraint
 from controlcore.itasc.features.base import Feature
 from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
@@ -65,6 +69,18 @@ class ElementarySkill:
         return self.tolerance is not None and self.error() <= self.tolerance
 
 
+def force_controller(values: Mapping[str, Any], sign: float) -> Controller:
+    """The controller a push skill's ``controller`` parameter selects (proportional if the
+    skill has no such parameter), in the skill's pressing direction."""
+    kind = values.get("controller", "proportional")
+    if kind == "ppc":
+        params = PPCParameters(steady=values.get("band", 3.0), decay=values.get("band_decay", 2.0))
+        return PressingDirection(PPCController(params), sign)
+    if kind == "impedance":
+        return PressingDirection(ImpedanceController(values.get("compliance", 0.0005)), sign)
+    return ProportionalController(values["gain"])
+
+
 def build(
     kind: str, name: str, values: Mapping[str, Any], frames: FrameRegistry, tool: str
 ) -> ElementarySkill:
@@ -91,8 +107,7 @@ def build(
         else:
             feature = TorqueFeature(tool, frame, ("m" + axis[0][-1],))
             target = values["torque"]
-        controller = ProportionalController(values["gain"])
-        constraint = Constraint(name, feature, controller, axis[1] * target)
+        constraint = Constraint(name, feature, force_controller(values, axis[1]), axis[1] * target)
         return ElementarySkill(constraint, max_rate=values["max_speed"])
     if kind == "move_to":  # the position, keeping the orientation held at entry
         feature = PoseFeature(tool, frame, hold_entry_orientation=True)

@@ -22,23 +22,12 @@ from controlcore.itasc.features.position import PositionFeature
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.robots.kinematics import RobotKinematics
+from controlcore.sensing.filters import LowPass
 from controlcore.sim.cell import Measurement
 from controlcore.skills.parameters import Axis
 
 FORCE_FILTER_TIME = 0.03  # [s] time constant of the force/torque monitors' low-pass
 FORCE_CONFIRM_SAMPLES = 3  # consecutive samples above the threshold before the event fires
-
-
-class LowPass:
-    """First-order low-pass ``y += (x - y) dt / (tau + dt)``, starting at the first sample."""
-
-    def __init__(self, tau: float) -> None:
-        self.tau = tau
-        self.y: float | None = None
-
-    def __call__(self, x: float, dt: float) -> float:
-        self.y = x if self.y is None else self.y + (x - self.y) * dt / (self.tau + dt)
-        return self.y
 
 
 class Monitor:

@@ -45,6 +45,16 @@ parameters:
   gain: {type: number, unit: m/s/N, visibility: expert, default: 0.0005, minimum: 0.0, maximum: 0.01}
   max_speed: {type: number, unit: m/s, visibility: expert, default: 0.05, minimum: 0.0, maximum: 0.5}
   frame: {type: frame, visibility: expert, default: world}
+  controller:
+    type: text
+    visibility: expert
+    default: proportional
+    choices: [proportional, ppc, impedance]
+    description: "force controller: proportional (gain), ppc (band), impedance (compliance)"
+  band: {type: number, unit: N, visibility: expert, default: 3.0, minimum: 0.1, maximum: 50.0,
+         description: "PPC steady tolerance D around the force"}
+  band_decay: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.1, maximum: 50.0}
+  compliance: {type: number, unit: m/N, visibility: expert, default: 0.0005, minimum: 0.00001, maximum: 0.01}
 ---
 name: push_rotational
 kind: push_rotational
