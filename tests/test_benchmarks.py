@@ -42,3 +42,16 @@ def test_sim_speed_writes_every_robot(tmp_path: Path) -> None:
         values = result[key]
         assert isinstance(values, dict) and set(values) == {"ur5", "panda", "xarm7"}
         assert all(v > 0 for v in values.values())
+
+
+def test_force_transfer_reports_every_cell_in_its_format(tmp_path: Path) -> None:
+    result = run("force_transfer.py", "--robots", "ur5", "--seconds", "3", tmp=tmp_path)
+    rows = result["rows"]
+    assert isinstance(rows, list) and len(rows) == 2 * 5  # 2 controllers x 5 plates
+    for row in rows:
+        assert {"robot", "stiffness", "controller", "settle_s", "overshoot_n", "contact_lost",
+                "band_violations"} <= set(row)  # fmt: skip
+    ppc = [r for r in rows if r["controller"] == "ppc"]
+    assert not any(r["contact_lost"] for r in ppc)
+    assert all(r["overshoot_n"] <= 3.0 for r in ppc)  # never more than D above the target
+    assert set(result["summary"]) == {"ppc", "impedance"}

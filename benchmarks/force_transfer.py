@@ -1,0 +1,143 @@
+"""One force controller on robots of different dynamics and surfaces of different stiffness.
+
+For each robot and plate stiffness: approach the plate at constant speed until 2 N, then
+regulate 45 N for a fixed time, once with PPC (one parameter set for every cell) and once with
+the impedance baseline (tuned once, on the UR5 and the 18,200 N/m plate). The force is the
+plate spring's (its deflection times its stiffness), so it is what the part feels. Settle
+time: from the contact until the error enters +-D and stays there.
+
+    python benchmarks/force_transfer.py [--seconds 8] [--json PATH]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from controlcore.robots import available_profiles
+from controlcore.runtime import RunStatus, Runtime
+from controlcore.sim.scene import CellSpec, PlateSpec
+from controlcore.skills.document import ProgramDocument
+
+STIFFNESSES = (260.0, 10800.0, 18200.0, 25584.0, 54600.0)  # [N/m] the dissertation's plates
+TARGET = 45.0  # [N]
+BAND = 3.0  # D [N]
+CONTACT = 2.0  # [N] contact detection
+APPROACH_SPEED = 0.01  # [m/s]
+PLATE_TOP = 0.25  # [m] high enough that the softest plate can give 17 cm
+IMPEDANCE_COMPLIANCE = 2e-5  # [m/N] tuned once on ur5 + 18,200 N/m (0.46 s there)
+
+
+def program(controller: str, seconds: float) -> ProgramDocument:
+    values: dict[str, Any] = {"axis": "-z", "force": TARGET, "controller": controller,
+                              "band": BAND, "max_speed": 0.2}  # fmt: skip
+    if controller == "impedance":
+        values["compliance"] = IMPEDANCE_COMPLIANCE
+    press = {
+        "name": "press",
+        "kind": "concurrency",
+        "children": [{"skill": "push", "values": values}, {"skill": "hold_pose", "priority": 1}],
+        "monitors": [{"kind": "duration", "event": "t", "seconds": seconds}],
+        "ends_on": ["t"],
+    }
+    job = {"name": "job", "kind": "sequence", "children": [
+        {"skill": "move_to", "values": {"position": [0.45, 0.0, PLATE_TOP + 0.02]}},
+        {"skill": "move_into_contact", "values": {"direction": "-z", "speed": APPROACH_SPEED,
+                                                  "contact_force": CONTACT}},
+        {"skill": "press"}]}  # fmt: skip
+    return ProgramDocument.model_validate(
+        {"name": f"press {controller}", "skills": [press, job], "root": {"skill": "job"}}
+    )
+
+
+def measure(robot: str, stiffness: float, controller: str, seconds: float) -> dict[str, Any]:
+    cell = CellSpec(plate=PlateSpec(stiffness=stiffness, top_height=PLATE_TOP))
+    runtime = Runtime(robot, cell)
+    record = runtime.run_until_finished(runtime.submit(program(controller, seconds)).id, 60.0)
+    rows, _ = runtime.telemetry.since(0)
+    out: dict[str, Any] = {"robot": robot, "stiffness": stiffness, "controller": controller}
+    if record.status is not RunStatus.SUCCEEDED:
+        return {**out, "settle_s": None, "overshoot_n": None, "contact_lost": None,
+                "band_violations": None, "failure": record.reason}  # fmt: skip
+    contact = next(e["t"] for e in record.events if e["event"] == "contact") + record.started_at
+    after = rows["t"] >= contact
+    t = rows["t"][after] - contact
+    force = rows["plate_deflection"][after] * stiffness
+    error = force - TARGET
+    outside = np.abs(error) > BAND
+    settled_at = (
+        None if outside[-1] else (float(t[np.flatnonzero(outside)[-1]]) if outside.any() else 0.0)
+    )
+    inside_once = np.flatnonzero(~outside)
+    band_violations = 0
+    if inside_once.size:
+        later = outside[inside_once[0] :]
+        band_violations = int(np.count_nonzero(later[1:] & ~later[:-1]))  # re-exits of the band
+    return {
+        **out,
+        "settle_s": settled_at,
+        "overshoot_n": float(max(0.0, force.max() - TARGET)),
+        "contact_lost": bool((force[t > 0.05] <= 0.0).any()),
+        "band_violations": band_violations,
+    }
+
+
+def table(rows: list[dict[str, Any]], controller: str, robots: list[str]) -> str:
+    lines = [f"{controller}: settle time [s] (- = not settled)",
+             f"{'robot':8s}" + "".join(f"{k:>10.0f}" for k in STIFFNESSES) + f"{'mean':>8s}{'std':>7s}"]  # fmt: skip
+    by = {
+        (r["robot"], r["stiffness"]): r["settle_s"] for r in rows if r["controller"] == controller
+    }
+    for robot in robots:
+        values = [by[(robot, k)] for k in STIFFNESSES]
+        ok = [v for v in values if v is not None]
+        cells = "".join(f"{v:10.2f}" if v is not None else f"{'-':>10s}" for v in values)
+        stats = f"{statistics.mean(ok):8.2f}{statistics.pstdev(ok):7.2f}" if ok else ""
+        lines.append(f"{robot:8s}{cells}{stats}")
+    means, stds = [], []
+    for k in STIFFNESSES:
+        ok = [by[(robot, k)] for robot in robots if by[(robot, k)] is not None]
+        means.append(f"{statistics.mean(ok):10.2f}" if ok else f"{'-':>10s}")
+        stds.append(f"{statistics.pstdev(ok):10.2f}" if ok else f"{'-':>10s}")
+    lines.append(f"{'mean':8s}" + "".join(means))
+    lines.append(f"{'std':8s}" + "".join(stds))
+    return "\n".join(lines)
+
+
+def summary(rows: list[dict[str, Any]], controller: str) -> dict[str, float | None]:
+    settle = [r["settle_s"] for r in rows if r["controller"] == controller]
+    ok = [s for s in settle if s is not None]
+    return {
+        "mean_s": statistics.mean(ok) if ok else None,
+        "std_s": statistics.pstdev(ok) if ok else None,
+        "unsettled": float(len(settle) - len(ok)),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=8.0, help="regulation time per cell")
+    parser.add_argument("--robots", nargs="*", default=available_profiles())
+    parser.add_argument("--json", type=Path)
+    args = parser.parse_args()
+    rows = [measure(robot, k, c, args.seconds) for c in ("ppc", "impedance")
+            for robot in args.robots for k in STIFFNESSES]  # fmt: skip
+    for controller in ("ppc", "impedance"):
+        print(table(rows, controller, args.robots))
+        worst = [r for r in rows if r["controller"] == controller]
+        print(f"  overshoot max {max((r['overshoot_n'] or 0.0) for r in worst):.1f} N, "
+              f"contact lost in {sum(bool(r['contact_lost']) for r in worst)} cells, "
+              f"band re-exits {sum(r['band_violations'] or 0 for r in worst)}\n")  # fmt: skip
+    if args.json:
+        args.json.write_text(json.dumps(
+            {"rows": rows, "summary": {c: summary(rows, c) for c in ("ppc", "impedance")}},
+            indent=2))  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
