@@ -88,8 +88,11 @@ def measure(robot: str, stiffness: float, controller: str, seconds: float) -> di
 
 
 def table(rows: list[dict[str, Any]], controller: str, robots: list[str]) -> str:
-    lines = [f"{controller}: settle time [s] (- = not settled)",
-             f"{'robot':8s}" + "".join(f"{k:>10.0f}" for k in STIFFNESSES) + f"{'mean':>8s}{'std':>7s}"]  # fmt: skip
+    header = f"{'robot':8s}" + "".join(f"{k:>10.0f}" for k in STIFFNESSES)
+    lines = [
+        f"{controller}: settle time [s] (- = not settled)",
+        header + f"{'mean':>8s}{'std':>7s}",
+    ]
     by = {
         (r["robot"], r["stiffness"]): r["settle_s"] for r in rows if r["controller"] == controller
     }

@@ -54,4 +54,5 @@ def test_force_transfer_reports_every_cell_in_its_format(tmp_path: Path) -> None
     ppc = [r for r in rows if r["controller"] == "ppc"]
     assert not any(r["contact_lost"] for r in ppc)
     assert all(r["overshoot_n"] <= 3.0 for r in ppc)  # never more than D above the target
-    assert set(result["summary"]) == {"ppc", "impedance"}
+    summary = result["summary"]
+    assert isinstance(summary, dict) and set(summary) == {"ppc", "impedance"}
