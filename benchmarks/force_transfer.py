@@ -6,7 +6,7 @@ the impedance baseline (tuned once, on the UR5 and the 18,200 N/m plate). The fo
 plate spring's (its deflection times its stiffness), so it is what the part feels. Settle
 time: from the contact until the error enters +-D and stays there.
 
-    python benchmarks/force_transfer.py [--seconds 8] [--json PATH]
+    python benchmarks/force_transfer.py [--seconds 25] [--json PATH]
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from controlcore.robots import available_profiles
+from controlcore.robots import available_profiles, load_profile
 from controlcore.runtime import RunStatus, Runtime
 from controlcore.sim.scene import CellSpec, PlateSpec
 from controlcore.skills.document import ProgramDocument
@@ -57,7 +57,8 @@ def program(controller: str, seconds: float) -> ProgramDocument:
 
 def measure(robot: str, stiffness: float, controller: str, seconds: float) -> dict[str, Any]:
     cell = CellSpec(plate=PlateSpec(stiffness=stiffness, top_height=PLATE_TOP))
-    runtime = Runtime(robot, cell)
+    history = int(load_profile(robot).control_rate_hz * (seconds + 30.0))  # keep every sample
+    runtime = Runtime(robot, cell, telemetry_capacity=history)
     record = runtime.run_until_finished(runtime.submit(program(controller, seconds)).id, 60.0)
     rows, _ = runtime.telemetry.since(0)
     out: dict[str, Any] = {"robot": robot, "stiffness": stiffness, "controller": controller}
@@ -124,7 +125,7 @@ def summary(rows: list[dict[str, Any]], controller: str) -> dict[str, float | No
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=8.0, help="regulation time per cell")
+    parser.add_argument("--seconds", type=float, default=25.0, help="regulation time per cell")
     parser.add_argument("--robots", nargs="*", default=available_profiles())
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()

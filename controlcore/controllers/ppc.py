@@ -13,7 +13,8 @@ Safeguards (each activation is recorded in ``activations`` with its values):
 (ii) when the error leaves the band on the decaying side, the band is shifted in time so the
 current error lies on it (a continuous, piecewise-differentiable effective band ``p_eff``);
 (iii) such a violation during the transient raises ``a``; (iv) a violation of the steady
-bound ``D`` (noise) lowers ``a``. The changes of ``a`` are small, repeated, and bounded.
+bound ``D`` (noise) lowers ``a``. The changes of ``a`` are small, repeated (exponential rates
+per second, the same at every control rate), and bounded.
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from controlcore.sensing.filters import FilteredDerivative
+from controlcore.sensing.filters import FilteredDerivative, LowPass
 
 Vector = NDArray[np.float64]
 
@@ -34,17 +35,20 @@ class PPCParameters:
     # Gains in velocity units, so one set serves every control rate (the dissertation's
     # a = 0.0002 is a position increment per 125 Hz cycle; a loop gain of a / (p0 + D) times
     # the contact stiffness must stay well below 1 / latency).
-    a: float = 0.002  # gain on the transformed error [m/s]
+    a: float = 0.001  # gain on the transformed error [m/s]
     b: float = 0.0  # gain on the force rate [m/s per N/s]; 0 (derivative-free) for noisy sensors
     steady: float = 3.0  # D, steady tolerance [N] (must cover the sensor noise)
     p0: float | None = None  # initial band half width [N]; None: 1.5 |e(0)| + D
-    decay: float = 2.0  # l, band decay rate [1/s]
+    decay: float = 3.0  # l, band decay rate [1/s]
     eta: float = 0.02  # (i) the relative band position is kept in [eta, 1 - eta]
     a_min: float = 0.0002
-    a_max: float = 0.02
-    raise_factor: float = 1.05  # (iii) a *= raise_factor per transient violation
-    lower_factor: float = 0.98  # (iv) a *= lower_factor per steady violation
+    a_max: float = 0.05
+    # (iii)/(iv): while violations last, a grows / shrinks exponentially at these rates, per
+    # second rather than per tick, so the adaptation is the same at 125 Hz and at 1 kHz
+    raise_rate: float = 6.0  # [1/s]
+    lower_rate: float = 8.0  # [1/s]
     derivative_tau: float = 0.02  # [s] low-pass of the force-rate estimate
+    force_tau: float = 0.02  # [s] low-pass of the force itself (sensor noise)
 
     def __post_init__(self) -> None:
         for name in ("a", "steady", "decay", "a_min", "a_max", "derivative_tau"):
@@ -105,11 +109,13 @@ class PPCController:
     def __init__(self, params: PPCParameters | None = None) -> None:
         self.params = params or PPCParameters()
         self.rate = FilteredDerivative(self.params.derivative_tau)
+        self.smooth = LowPass(self.params.force_tau)
         self.state = BandState()
         self._started = False
 
     def reset(self) -> None:
         self.rate.reset()
+        self.smooth.reset()
         self.state = BandState()
         self._started = False
 
@@ -125,7 +131,7 @@ class PPCController:
 
     def update(self, measurement: Vector, reference: Vector, dt: float) -> Vector:
         p, s = self.params, self.state
-        f, fd = float(measurement[0]), float(reference[0])
+        f, fd = self.smooth(float(measurement[0]), dt), float(reference[0])
         e = f - fd
         if not self._started:
             self._started = True
@@ -140,18 +146,19 @@ class PPCController:
         se = s.sign * e  # the error mirrored so that the decaying bound is on top
         p_eff, dp = self.band(t)
         if se >= p_eff:  # (ii) on or above the decaying bound: move the band so e lies on it
-            transient = p_eff - p.steady > 0.05 * p.steady
+            # the transient is the original band's decay; later violations are noise
+            transient = t < math.log((s.p0 - p.steady) / (0.05 * p.steady)) / p.decay
             s.shift = t + math.log(max(se - p.steady, 1e-12) / (s.p0 - p.steady)) / p.decay
             p_eff, dp = self.band(t)
             self._record("time_shift", e, s.sign * p_eff)
             if transient:  # (iii) a violation during the transient: more gain
-                s.a = min(s.a * p.raise_factor, p.a_max)
+                s.a = min(s.a * math.exp(p.raise_rate * dt), p.a_max)
                 self._record("raise_a", e, s.sign * p_eff)
             else:  # (iv) in the steady band: noise, less gain
-                s.a = max(s.a * p.lower_factor, p.a_min)
+                s.a = max(s.a * math.exp(-p.lower_rate * dt), p.a_min)
                 self._record("lower_a", e, s.sign * p_eff)
         elif se <= -p.steady:  # (iv) through the steady bound: noise, less gain
-            s.a = max(s.a * p.lower_factor, p.a_min)
+            s.a = max(s.a * math.exp(-p.lower_rate * dt), p.a_min)
             self._record("lower_a", e, -s.sign * p.steady)
         r = relative_position(se, p_eff, p.steady)
         if not p.eta <= r <= 1.0 - p.eta:  # (i) keep the logit finite

@@ -74,7 +74,7 @@ def force_controller(values: Mapping[str, Any], sign: float) -> Controller:
     skill has no such parameter), in the skill's pressing direction."""
     kind = values.get("controller", "proportional")
     if kind == "ppc":
-        params = PPCParameters(steady=values.get("band", 3.0), decay=values.get("band_decay", 2.0))
+        params = PPCParameters(steady=values.get("band", 3.0), decay=values.get("band_decay", 3.0))
         return PressingDirection(PPCController(params), sign)
     if kind == "impedance":
         return PressingDirection(ImpedanceController(values.get("compliance", 0.0005)), sign)

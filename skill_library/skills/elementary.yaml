@@ -53,7 +53,7 @@ parameters:
     description: "force controller: proportional (gain), ppc (band), impedance (compliance)"
   band: {type: number, unit: N, visibility: expert, default: 3.0, minimum: 0.1, maximum: 50.0,
          description: "PPC steady tolerance D around the force"}
-  band_decay: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.1, maximum: 50.0}
+  band_decay: {type: number, unit: 1/s, visibility: expert, default: 3.0, minimum: 0.1, maximum: 50.0}
   compliance: {type: number, unit: m/N, visibility: expert, default: 0.0005, minimum: 0.000001, maximum: 0.01}
 ---
 name: push_rotational
