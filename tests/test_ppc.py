@@ -40,7 +40,7 @@ def feed(
 
 
 def test_the_time_shift_puts_the_current_error_on_the_new_bound() -> None:
-    c = PPCController(PPCParameters(steady=3.0, p0=20.0, decay=5.0))
+    c = PPCController(PPCParameters(steady=3.0, p0=20.0, decay=5.0, force_tau=0.0))
     feed(c, [0.0] * 100, 45.0)  # e = -45 < 0, beyond p0: the band is shifted at once
     p_eff, _ = c.band(c.state.t)
     assert c.state.sign == -1.0
@@ -49,7 +49,7 @@ def test_the_time_shift_puts_the_current_error_on_the_new_bound() -> None:
 
 
 def test_the_safeguards_fire_where_they_should() -> None:
-    params = PPCParameters(steady=3.0, p0=10.0, decay=2.0)
+    params = PPCParameters(steady=3.0, p0=10.0, decay=2.0, force_tau=0.0)  # no filter lag
     c = PPCController(params)
     feed(c, [50.0], 45.0)  # e = +5 inside the band (-3, 10)
     assert not c.activations
@@ -66,7 +66,7 @@ def test_the_safeguards_fire_where_they_should() -> None:
 
 
 def test_the_gain_stays_within_its_limits() -> None:
-    params = PPCParameters(steady=3.0, p0=10.0, a_max=0.003)
+    params = PPCParameters(steady=3.0, p0=10.0, a_max=0.003, force_tau=0.0)
     c = PPCController(params)
     feed(c, [50.0] + [57.0 + i for i in range(200)], 45.0)  # ever larger violations
     assert c.state.a <= params.a_max

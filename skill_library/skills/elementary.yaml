@@ -48,7 +48,7 @@ parameters:
   controller:
     type: text
     visibility: expert
-    default: proportional
+    default: ppc
     choices: [proportional, ppc, impedance]
     description: "force controller: proportional (gain), ppc (band), impedance (compliance)"
   band: {type: number, unit: N, visibility: expert, default: 3.0, minimum: 0.1, maximum: 50.0,
