@@ -7,6 +7,7 @@ plate spring's (its deflection times its stiffness), so it is what the part feel
 time: from the contact until the error enters +-D and stays there.
 
     python benchmarks/force_transfer.py [--seconds 25] [--json PATH]
+    python benchmarks/force_transfer.py --sweep [--seconds 10]   # delay, noise, rate
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from controlcore.robots import available_profiles, load_profile
+from controlcore.robots import RobotProfile, available_profiles, load_profile
 from controlcore.runtime import RunStatus, Runtime
 from controlcore.sim.scene import CellSpec, PlateSpec
 from controlcore.skills.document import ProgramDocument
@@ -55,10 +56,13 @@ def program(controller: str, seconds: float) -> ProgramDocument:
     )
 
 
-def measure(robot: str, stiffness: float, controller: str, seconds: float) -> dict[str, Any]:
+def measure(robot: str | RobotProfile, stiffness: float, controller: str,
+            seconds: float) -> dict[str, Any]:  # fmt: skip
+    profile = load_profile(robot) if isinstance(robot, str) else robot
     cell = CellSpec(plate=PlateSpec(stiffness=stiffness, top_height=PLATE_TOP))
-    history = int(load_profile(robot).control_rate_hz * (seconds + 30.0))  # keep every sample
-    runtime = Runtime(robot, cell, telemetry_capacity=history)
+    history = int(profile.control_rate_hz * (seconds + 30.0))  # keep every sample
+    runtime = Runtime(profile, cell, telemetry_capacity=history)
+    robot = profile.name
     record = runtime.run_until_finished(runtime.submit(program(controller, seconds)).id, 60.0)
     rows, _ = runtime.telemetry.since(0)
     out: dict[str, Any] = {"robot": robot, "stiffness": stiffness, "controller": controller}
@@ -123,12 +127,52 @@ def summary(rows: list[dict[str, Any]], controller: str) -> dict[str, float | No
     }
 
 
+def sweep(seconds: float) -> list[dict[str, Any]]:
+    """SPEC section 5's scenario (UR5, 5000 N/m) over input delay, force noise and rate."""
+    base = load_profile("ur5")
+    rows = []
+    for rate in (125.0, 250.0):
+        for delay_ms in (0.0, 33.0, 66.0, 99.0, 132.0):
+            for variance in (0.0, 0.5, 2.0, 5.0):  # [N^2]
+                cycles = round(delay_ms / 1000.0 * rate)
+                sensor = base.ft_sensor.model_copy(update={"noise_force": variance**0.5})
+                profile = base.model_copy(update={"control_rate_hz": rate,
+                                                  "command_delay_cycles": cycles,
+                                                  "ft_sensor": sensor})  # fmt: skip
+                r = measure(profile, 5000.0, "ppc", seconds)
+                rows.append({**r, "rate_hz": rate, "delay_ms": delay_ms, "noise_var": variance})
+    return rows
+
+
+def print_sweep(rows: list[dict[str, Any]]) -> None:
+    print("PPC robustness, UR5 kinematics, 5000 N/m: settle time [s] (- = not settled)")
+    for rate in (125.0, 250.0):
+        print(f"{rate:.0f} Hz      noise variance [N^2]:  0      0.5      2      5")
+        for delay in (0.0, 33.0, 66.0, 99.0, 132.0):
+            cells = [r for r in rows if r["rate_hz"] == rate and r["delay_ms"] == delay]
+            text = "".join(f"{r['settle_s']:8.2f}" if r["settle_s"] is not None else f"{'-':>8s}"
+                           for r in cells)  # fmt: skip
+            print(f"  input delay {delay:5.0f} ms       {text}")
+    lost = sum(bool(r["contact_lost"]) for r in rows)
+    print(
+        f"  contact lost in {lost} of {len(rows)} cells, overshoot max "
+        f"{max((r['overshoot_n'] or 0.0) for r in rows):.1f} N"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=25.0, help="regulation time per cell")
     parser.add_argument("--robots", nargs="*", default=available_profiles())
     parser.add_argument("--json", type=Path)
+    parser.add_argument("--sweep", action="store_true", help="the robustness sweep instead")
     args = parser.parse_args()
+    if args.sweep:
+        rows = sweep(args.seconds)
+        print_sweep(rows)
+        if args.json:
+            args.json.write_text(json.dumps({"sweep": rows}, indent=2))
+        return
     rows = [measure(robot, k, c, args.seconds) for c in ("ppc", "impedance")
             for robot in args.robots for k in STIFFNESSES]  # fmt: skip
     for controller in ("ppc", "impedance"):
