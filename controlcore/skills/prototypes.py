@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
@@ -20,28 +20,14 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from controlcore.errors import ConfigurationError, ProgramError, UnknownNameError
 from controlcore.skills.parameters import ParameterSpec
 
-ELEMENTARY_KINDS = (
-    "move",
-    "move_rotational",
-    "move_to",
-    "move_to_rotational",
-    "push",
-    "push_rotational",
+ElementaryKind = Literal[
+    "move", "move_rotational", "move_to", "move_to_rotational", "push", "push_rotational",
     "hold_pose",
-)
-COMPOSITE_KINDS = ("sequence", "concurrency", "state_graph")
-Kind = Literal[
-    "move",
-    "move_rotational",
-    "move_to",
-    "move_to_rotational",
-    "push",
-    "push_rotational",
-    "hold_pose",
-    "sequence",
-    "concurrency",
-    "state_graph",
-]
+]  # fmt: skip
+CompositeKind = Literal["sequence", "concurrency", "state_graph"]
+Kind = ElementaryKind | CompositeKind
+ELEMENTARY_KINDS: tuple[str, ...] = get_args(ElementaryKind)
+COMPOSITE_KINDS: tuple[str, ...] = get_args(CompositeKind)
 
 
 class _Model(BaseModel):
