@@ -47,6 +47,7 @@ class PPCParameters:
     # second rather than per tick, so the adaptation is the same at 125 Hz and at 1 kHz
     raise_rate: float = 6.0  # [1/s]
     lower_rate: float = 8.0  # [1/s]
+    relax_rate: float = 1.0  # [1/s] a raised gain returns to ``a`` once the transient is over
     derivative_tau: float = 0.02  # [s] low-pass of the force-rate estimate
     force_tau: float = 0.02  # [s] low-pass of the force itself (sensor noise)
 
@@ -129,6 +130,12 @@ class PPCController:
         decay = math.exp(-p.decay * (t - s.shift))
         return (s.p0 - p.steady) * decay + p.steady, -p.decay * (s.p0 - p.steady) * decay
 
+    def transient_time(self) -> float:
+        """When the original band has decayed to within 5 % of D [s]: violations before are
+        the transient's, violations after are noise."""
+        s, p = self.state, self.params
+        return math.log((s.p0 - p.steady) / (0.05 * p.steady)) / p.decay
+
     def update(self, measurement: Vector, reference: Vector, dt: float) -> Vector:
         p, s = self.params, self.state
         f, fd = self.smooth(float(measurement[0]), dt), float(reference[0])
@@ -147,7 +154,7 @@ class PPCController:
         p_eff, dp = self.band(t)
         if se >= p_eff:  # (ii) on or above the decaying bound: move the band so e lies on it
             # the transient is the original band's decay; later violations are noise
-            transient = t < math.log((s.p0 - p.steady) / (0.05 * p.steady)) / p.decay
+            transient = t < self.transient_time()
             s.shift = t + math.log(max(se - p.steady, 1e-12) / (s.p0 - p.steady)) / p.decay
             p_eff, dp = self.band(t)
             self._record("time_shift", e, s.sign * p_eff)
@@ -160,6 +167,10 @@ class PPCController:
         elif se <= -p.steady:  # (iv) through the steady bound: noise, less gain
             s.a = max(s.a * math.exp(-p.lower_rate * dt), p.a_min)
             self._record("lower_a", e, -s.sign * p.steady)
+        elif t >= self.transient_time() and s.a > p.a:
+            # settled: let a gain raised in the transient relax back to the nominal a, so it
+            # does not keep amplifying sensor noise
+            s.a = max(s.a * math.exp(-p.relax_rate * dt), p.a)
         r = relative_position(se, p_eff, p.steady)
         if not p.eta <= r <= 1.0 - p.eta:  # (i) keep the logit finite
             r = min(max(r, p.eta), 1.0 - p.eta)

@@ -2,8 +2,8 @@
 
 Every monitor has a current value (shown in telemetry) and fires when the value crosses its
 threshold: force and torque thresholds along a signed axis of a frame (the wrench the tool
-exerts, after tool-gravity compensation, low-pass filtered and required on several
-consecutive samples, so sensor noise does not fire them), a duration, a control error below
+exerts, after tool-gravity compensation, low-pass filtered and required for 20 ms, so sensor
+noise does not fire them), a duration, a control error below
 a threshold, an external event set through the API, and a fault when the contact force
 exceeds a limit; position / orientation reached within a tolerance.
 """
@@ -27,7 +27,7 @@ from controlcore.sim.cell import Measurement
 from controlcore.skills.parameters import Axis
 
 FORCE_FILTER_TIME = 0.03  # [s] time constant of the force/torque monitors' low-pass
-FORCE_CONFIRM_SAMPLES = 3  # consecutive samples above the threshold before the event fires
+FORCE_CONFIRM_TIME = 0.02  # [s] above the threshold before the event fires (any control rate)
 
 
 class Monitor:
@@ -94,14 +94,15 @@ def build_monitor(
         )
         sign, threshold = axis[1], float(fields["threshold"])
         smooth = LowPass(FORCE_FILTER_TIME)
-        count = [0]
+        held = [0.0, 0.0]  # [time above the threshold, control period] [s]
 
         def along(i: MonitorInput) -> float:
+            held[1] = i.dt
             return smooth(sign * float(feature.value(i.kinematics, i.measurement)[0]), i.dt)
 
         def above(v: float) -> bool:
-            count[0] = count[0] + 1 if v >= threshold else 0
-            return count[0] >= FORCE_CONFIRM_SAMPLES
+            held[0] = held[0] + held[1] if v >= threshold else 0.0
+            return held[0] >= FORCE_CONFIRM_TIME - 1e-9
 
         return Monitor(name, event, along, above, (feature,))
     if kind in ("position_reached", "orientation_reached"):
