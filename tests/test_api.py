@@ -246,3 +246,26 @@ def test_an_external_event_reaches_the_running_program(client: TestClient) -> No
     run = wait_final(client, run_id)
     assert run["status"] == "succeeded" and [e["event"] for e in run["events"]] == ["go", "done"]
     assert client.post(f"/api/v1/runs/{run_id}/events/go").status_code == 409
+
+
+def test_the_stream_shows_the_force_band_of_a_pressing_program(client: TestClient) -> None:
+    press = {
+        "name": "press",
+        "kind": "concurrency",
+        "children": [
+            {"skill": "push", "values": {"axis": "-z", "force": 10.0}},
+            {"skill": "hold_pose", "priority": 1},
+        ],
+        "monitors": [{"kind": "duration", "event": "t", "seconds": 3.0}],
+        "ends_on": ["t"],
+    }
+    program = {"kind": "program", "name": "press", "skills": [press], "root": {"skill": "press"}}
+    run_id = client.post("/api/v1/runs", json={"program": program}).json()["id"]
+    with client.websocket_connect("/api/v1/stream?rate=100") as ws:
+        frames = [ws.receive_json() for _ in range(20)]
+    bands = [b for f in frames if f["run"] and f["run"]["id"] == run_id for b in f["bands"]]
+    assert bands and bands[-1]["path"] == "program.root.children[0]"
+    band = bands[-1]
+    assert band["lower"] < band["error"] < band["upper"] or band.get("n_time_shift", 0) > 0
+    assert band["steady"] == 3.0  # the push's default band D
+    wait_final(client, run_id, timeout=30.0)

@@ -124,6 +124,17 @@ class PPCController:
     def activations(self) -> list[Activation]:
         return self.state.activations
 
+    def summary(self) -> dict[str, float | int]:
+        """The band now and how often each safeguard acted (for telemetry and plots):
+        error and p_eff in the pressing direction's force [N]."""
+        s, p = self.state, self.params
+        counts: dict[str, int] = {}
+        for a in s.activations:
+            counts[a.safeguard] = counts.get(a.safeguard, 0) + 1
+        return {"t": s.t, "error": s.error, "upper": s.p_eff if s.sign > 0 else p.steady,
+                "lower": -p.steady if s.sign > 0 else -s.p_eff, "steady": p.steady, "a": s.a,
+                **{f"n_{k}": v for k, v in sorted(counts.items())}}  # fmt: skip
+
     def band(self, t: float) -> tuple[float, float]:
         """p_eff and its time derivative at controller time ``t`` [s]."""
         s, p = self.state, self.params

@@ -169,6 +169,13 @@ class Runtime:
         """Fail the active run with ``reason`` and command standstill (control thread only)."""
         self._finish(RunStatus.FAILED, reason)
 
+    def active_bands(self) -> list[tuple[str, dict[str, float | int]]]:
+        """(path, PPC band state) of the active program's force constraints (any thread)."""
+        active = self._active
+        if active is None or not isinstance(active.skill, ProgramExecutor):
+            return []
+        return active.skill.bands()
+
     def active_monitors(self) -> list[tuple[str, str, float]]:
         """(path, event, current value) of the active program's monitors (any thread)."""
         active = self._active

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from controlcore.controllers.ppc import PPCController
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import group_by_priority
 from controlcore.itasc.task import Task
@@ -279,6 +280,7 @@ class ProgramExecutor:
         self.position_error = math.nan  # the run record reads these of move-to skills
         self.orientation_error = math.nan
         self._monitor_snapshot: list[tuple[str, str, float]] = []
+        self._band_snapshot: list[tuple[str, dict[str, float | int]]] = []
         self._target_snapshot: pin.SE3 | None = None
 
     def signal(self, event: str) -> None:
@@ -314,6 +316,14 @@ class ProgramExecutor:
         """Snapshots for readers on other threads (replaced whole, never mutated)."""
         active = self.root.active()
         self._monitor_snapshot = [(m.name, m.event, m.value) for n in active for m in n.monitors]
+        bands = []
+        for node in active:
+            if isinstance(node, ElementaryNode) and node.skill is not None:
+                controller = node.skill.constraint.controller
+                inner = getattr(controller, "inner", controller)
+                if isinstance(inner, PPCController):
+                    bands.append((node.plan.path, inner.summary()))
+        self._band_snapshot = bands
         target = None
         for node in active:
             if isinstance(node, ElementaryNode) and node.skill and node.plan.kind == "move_to":
@@ -327,6 +337,10 @@ class ProgramExecutor:
     def target_pose(self) -> pin.SE3 | None:
         """Target of the active move-to skill, if any (for the 3D view; any thread)."""
         return self._target_snapshot
+
+    def bands(self) -> list[tuple[str, dict[str, float | int]]]:
+        """(path, band state) of every active PPC force constraint (any thread)."""
+        return self._band_snapshot
 
     def monitor_values(self) -> list[tuple[str, str, float]]:
         """(path, event, value) of every active monitor at the last tick (any thread)."""

@@ -5,6 +5,7 @@ from __future__ import annotations
 import asyncio
 import json
 import math
+from collections.abc import Sequence
 from typing import Annotated
 
 from fastapi import APIRouter, Query, WebSocket, WebSocketDisconnect
@@ -23,6 +24,7 @@ def frame(
     run_status: str | None,
     report: SolveReport | None,
     monitors: list[tuple[str, str, float]],
+    bands: Sequence[tuple[str, dict[str, float | int]]] = (),
 ) -> str:
     return json.dumps(
         {
@@ -43,6 +45,7 @@ def frame(
                 for t in (report.tasks if report is not None else ())
             ],
             "run": None if run_id is None else {"id": run_id, "status": run_status},
+            "bands": [{"path": path, **band} for path, band in bands],
             "monitors": [
                 {"path": path, "event": event, "value": value if math.isfinite(value) else None}
                 for path, event, value in monitors
@@ -73,8 +76,8 @@ async def stream(
                 status = runtime.run(run_id).status.value if run_id is not None else None
                 resolution = solve[1] if solve is not None else None
                 report = resolution.report if resolution is not None else None
-                monitors = runtime.active_monitors()
-                await websocket.send_text(frame(sample, run_id, status, report, monitors))
+                monitors, bands = runtime.active_monitors(), runtime.active_bands()
+                await websocket.send_text(frame(sample, run_id, status, report, monitors, bands))
             await asyncio.sleep(period)
     except WebSocketDisconnect:
         return
