@@ -31,6 +31,10 @@ class RunOut(BaseModel):
     position_error: float | None = Field(description="at the end [m]")
     orientation_error: float | None = Field(description="at the end [rad]")
     events: list[dict[str, object]] = Field(description="events of the program, in order")
+    force_events: list[dict[str, object]] = Field(
+        description="PPC safeguard activations (time in the band [s], safeguard, error, bound, "
+        "gain a), in order, at most 2000"
+    )
 
     @staticmethod
     def of(record: RunRecord) -> RunOut:
@@ -47,6 +51,7 @@ class RunOut(BaseModel):
             position_error=record.position_error,
             orientation_error=record.orientation_error,
             events=list(record.events),
+            force_events=list(record.force_events),
         )
 
 

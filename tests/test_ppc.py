@@ -109,3 +109,7 @@ def test_45_newton_on_the_10800_plate_without_lift_off_or_overshoot(robot: str) 
     assert force.min() > 0.0  # the contact is never lost
     assert force.max() <= 45.0 + 3.0  # never above f_d + D
     assert abs(force[-100:].mean() - 45.0) < 3.0  # and inside the band at the end
+    # every safeguard activation is in the run record with its values
+    kinds = {e["safeguard"] for e in record.force_events}
+    assert kinds and kinds <= {"saturation", "time_shift", "raise_a", "lower_a"}
+    assert all({"t", "error", "bound", "a", "path"} <= set(e) for e in record.force_events)

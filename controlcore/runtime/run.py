@@ -33,6 +33,7 @@ class RunRecord:
     position_error: float | None = None  # at the end [m]
     orientation_error: float | None = None  # at the end [rad]
     events: list[dict[str, Any]] = field(default_factory=list)  # {t, path, event} in order
+    force_events: list[dict[str, Any]] = field(default_factory=list)  # PPC safeguards, in order
 
     @property
     def duration(self) -> float | None:

@@ -306,6 +306,7 @@ class Runtime:
                 record.orientation_error = skill.orientation_error
             if isinstance(skill, ProgramExecutor):
                 record.events = [{"t": e.t, "path": e.path, "event": e.event} for e in skill.events]
+                record.force_events = list(skill.force_events)
             self._forget_old_runs()
 
     def _forget_old_runs(self) -> None:

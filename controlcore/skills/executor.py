@@ -27,6 +27,7 @@ from controlcore.skills.plan import DONE, NodePlan, ProgramPlan
 from controlcore.skills.skill import SkillStatus, TickContext, TickResult
 
 Priority = tuple[int, ...]
+MAX_FORCE_EVENTS = 2000  # PPC safeguard activations kept per run
 
 
 @dataclass(frozen=True)
@@ -281,6 +282,8 @@ class ProgramExecutor:
         self.orientation_error = math.nan
         self._monitor_snapshot: list[tuple[str, str, float]] = []
         self._band_snapshot: list[tuple[str, dict[str, float | int]]] = []
+        self.force_events: list[dict[str, float | str]] = []  # PPC safeguard activations
+        self._seen: dict[str, int] = {}  # activations already copied, per constraint
         self._target_snapshot: pin.SE3 | None = None
 
     def signal(self, event: str) -> None:
@@ -323,6 +326,7 @@ class ProgramExecutor:
                 inner = getattr(controller, "inner", controller)
                 if isinstance(inner, PPCController):
                     bands.append((node.plan.path, inner.summary()))
+                    self._collect(node.plan.path, inner)
         self._band_snapshot = bands
         target = None
         for node in active:
@@ -337,6 +341,20 @@ class ProgramExecutor:
     def target_pose(self) -> pin.SE3 | None:
         """Target of the active move-to skill, if any (for the 3D view; any thread)."""
         return self._target_snapshot
+
+    def _collect(self, path: str, controller: PPCController) -> None:
+        """New safeguard activations of ``controller`` into ``force_events`` (capped)."""
+        done = self._seen.get(path, 0)
+        if done > len(controller.activations):  # the skill was entered again: a new band
+            done = 0
+        for a in controller.activations[done:]:
+            if len(self.force_events) < MAX_FORCE_EVENTS:
+                event: dict[str, float | str] = {
+                    "path": path, "t": a.t, "safeguard": a.safeguard, "error": a.error,
+                    "bound": a.bound, "a": a.a,
+                }  # fmt: skip
+                self.force_events.append(event)
+        self._seen[path] = len(controller.activations)
 
     def bands(self) -> list[tuple[str, dict[str, float | int]]]:
         """(path, band state) of every active PPC force constraint (any thread)."""
