@@ -66,11 +66,11 @@ def test_sensor_at_rest_measures_the_tool_weight(robot_name: str) -> None:
     profile, description = robot(robot_name)
     cell = SimCell(profile, description)
     wrench = np.mean([cell.step(np.zeros(cell.nq)).wrench for _ in range(200)], axis=0)
-    # the tool points down, so gravity pulls along the sensor's +z axis
+    # the tool points down, so gravity pulls along the sensor's +z axis; the raw reading
+    # carries the sensor's bias on top
     noise = profile.ft_sensor.noise_force / math.sqrt(200)
-    np.testing.assert_allclose(
-        wrench[:3], [0.0, 0.0, profile.tool.mass * 9.81], atol=0.05 + 5 * noise
-    )
+    expected = np.array([0.0, 0.0, profile.tool.mass * 9.81]) + profile.ft_sensor.bias[:3]
+    np.testing.assert_allclose(wrench[:3], expected, atol=0.05 + 5 * noise)
 
 
 def test_physics_must_run_at_least_at_one_kilohertz() -> None:

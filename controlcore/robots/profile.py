@@ -68,6 +68,9 @@ class FTSensorSpec(_Strict):
     range_torque: float = Field(gt=0.0, description="measurement range per torque axis [N m]")
     noise_force: float = Field(ge=0.0, description="white noise std per force axis [N]")
     noise_torque: float = Field(ge=0.0, description="white noise std per torque axis [N m]")
+    bias: tuple[float, float, float, float, float, float] = Field(
+        (0.0,) * 6, description="offset of the reading [N, N m] (strain gauges drift); tared"
+    )
 
 
 class RobotProfile(_Strict):

@@ -31,6 +31,7 @@ from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinemati
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.runtime.telemetry import Sample, TelemetryRing
+from controlcore.sensing.bias import estimate_bias
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, cell_frames
@@ -95,6 +96,7 @@ class Runtime:
         self.frames = FrameRegistry(cell_frames(self.cell_spec))
         self.library = library if library is not None else SkillLibrary.load()
         self.tool_gravity = ToolGravity.of(self.profile.tool)  # skills see the contact wrench
+        self.ft_bias = np.zeros(6)  # sensor offset, removed from every reading [N, N m]
         self._warm_up()
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
         self.dt = self.profile.control_period
@@ -106,6 +108,22 @@ class Runtime:
         self._measurement: Measurement = self.cell.reset(np.asarray(self.profile.home, dtype=float))
         self._seq = 0
         self._zero = np.zeros(self.kinematics.nv)
+        self.tare()  # the robot zeroes its F/T sensor at start
+
+    def tare(self, seconds: float = 0.1) -> None:
+        """Zero the F/T sensor: hold still for ``seconds`` of simulated time in free space and
+        take the mean reading less the tool's weight as the bias (control thread only; the
+        telemetry does not record these cycles)."""
+        kin = self.kinematics
+        wrenches, rotations = [], []
+        zero = np.zeros(kin.nv)
+        for _ in range(max(1, round(seconds / self.dt))):
+            m = self.cell.step(zero)
+            kin.update(m.q)
+            wrenches.append(m.wrench)
+            rotations.append(kin.placement(SENSOR_FRAME)[1])
+        self._measurement = m
+        self.ft_bias = estimate_bias(wrenches, rotations, self.tool_gravity)
 
     def _warm_up(self) -> None:
         """Load the compiled solver kernels now, so the first tick of a run does not wait."""
@@ -210,7 +228,8 @@ class Runtime:
         m = self._measurement
         kin = self.kinematics
         kin.update(m.q)
-        contact = self.tool_gravity.contact(m.wrench, kin.placement(SENSOR_FRAME)[1])
+        tared = m.wrench - self.ft_bias
+        contact = self.tool_gravity.contact(tared, kin.placement(SENSOR_FRAME)[1])
         resolution = self._run_tick(m._replace(wrench=contact))
         if resolution is None:
             qd, scale, residual, damping = self._zero, 1.0, 0.0, 0.0
@@ -225,7 +244,7 @@ class Runtime:
         self.telemetry.append(
             Sample(
                 self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
-                q_true, qd, tcp_position, tcp_rotation, m.wrench,
+                q_true, qd, tcp_position, tcp_rotation, tared,
                 scale, residual, damping, deflection,
             )
         )  # fmt: skip

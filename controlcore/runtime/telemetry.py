@@ -26,7 +26,7 @@ class Sample(NamedTuple):
     qd_cmd: Vector  # commanded joint velocities (nq,) [rad/s]
     tcp_position: Vector  # (3,) [m], from the measured q
     tcp_rotation: Vector  # (3, 3) rotation matrix, world from tcp
-    wrench: Vector  # (6,) sensor frame [N, N m]
+    wrench: Vector  # (6,) sensor frame, tared (bias removed, tool weight still in) [N, N m]
     limit_scale: float  # uniform scaling by the speed and joint velocity limits, 1 = inactive
     top_residual: float  # residual of the highest priority level (units of its tasks)
     damping: float  # largest damping the solver applied (0 away from singularities)

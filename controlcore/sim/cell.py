@@ -84,6 +84,7 @@ class SimCell:
             [profile.ft_sensor.noise_force] * 3 + [profile.ft_sensor.noise_torque] * 3
         )
         self._noise_block = np.zeros((0, 6))  # pre-drawn sensor noise, used row by row
+        self._bias = np.asarray(profile.ft_sensor.bias, dtype=float)
         self._noise_row = 0
         self._range = np.array(
             [profile.ft_sensor.range_force] * 3 + [profile.ft_sensor.range_torque] * 3
@@ -136,7 +137,7 @@ class SimCell:
     def _sample(self) -> Measurement:
         d = self.data
         if self._noise_row == len(self._noise_block):
-            self._noise_block = self._noise * self._rng.standard_normal((1024, 6))
+            self._noise_block = self._noise * self._rng.standard_normal((1024, 6)) + self._bias
             self._noise_row = 0
         wrench = self._noise_block[self._noise_row].copy()
         self._noise_row += 1

@@ -15,7 +15,8 @@ servo:
   bandwidth_hz: 8.0
   damping: 0.6
   armature: [0.7, 0.7, 0.7, 0.13, 0.13, 0.13]
-ft_sensor: {range_force: 120.0, range_torque: 10.0, noise_force: 0.03, noise_torque: 0.002}
+ft_sensor: {range_force: 120.0, range_torque: 10.0, noise_force: 0.03, noise_torque: 0.002,
+            bias: [0.4, 0.2, -0.6, 0.01, 0.0, -0.005]}
 max_tool_speed: 1.0
 reach: 0.85
 min_radius: 0.15

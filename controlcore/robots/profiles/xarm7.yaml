@@ -15,7 +15,8 @@ servo:
   bandwidth_hz: 15.0
   damping: 0.8
   armature: [0.4, 0.4, 0.4, 0.4, 0.1, 0.1, 0.1]
-ft_sensor: {range_force: 200.0, range_torque: 15.0, noise_force: 1.5, noise_torque: 0.05}
+ft_sensor: {range_force: 200.0, range_torque: 15.0, noise_force: 1.5, noise_torque: 0.05,
+            bias: [2.5, -1.8, 4.0, 0.05, -0.03, 0.02]}
 max_tool_speed: 1.0
 reach: 0.7
 min_radius: 0.15
