@@ -123,3 +123,31 @@ def test_a_pair_and_a_real_pole_are_identified_together() -> None:
     (s, w), (r,) = found.pairs[0], found.reals
     assert (s, w, r) == pytest.approx((-3.0, 12.0, -20.0), rel=0.05)
     assert found.dc_gain() == pytest.approx(true.dc_gain(), rel=0.02)
+
+
+def test_convergence_counts_the_error_only_while_the_data_is_informative() -> None:
+    from controlcore.identification import ConvergenceMonitor
+
+    rng = np.random.default_rng(3)
+    phi, g, *_ = pair_step(S_TRUE, W_TRUE, B_TRUE, T)
+    ekf = IdentifyingEKF(START, T, IEKFSettings(measurement_noise=1e-4))
+    monitor = ConvergenceMonitor(ekf, window=500)
+    x, u, next_step = np.zeros(2), 0.0, 0.0
+    history = []
+    for k in range(int(40 / T)):
+        t = k * T
+        moving = t < 25.0  # then standstill: no excitation, no information
+        if moving and t >= next_step:
+            u, next_step = rng.uniform(-1, 1), t + rng.uniform(0.05, 0.3)
+        if not moving:
+            u = 0.0
+        error = ekf.update(u, x[0] + 0.01 * rng.standard_normal(), t)
+        history.append(monitor.update(error, t))
+        x = phi @ x + g @ B_TRUE * u
+    first, late, still = history[0], history[24000], history[-1]
+    assert late.trace < first.trace / 100  # information gained while moving
+    assert still.trace > late.trace  # and lost at standstill (rho lets P grow)
+    assert not still.informative
+    best = still.best
+    assert best is not None and best.pairs[0][1] == pytest.approx(W_TRUE, rel=0.005)
+    assert still.best_error <= late.error
