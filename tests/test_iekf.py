@@ -151,3 +151,29 @@ def test_convergence_counts_the_error_only_while_the_data_is_informative() -> No
     best = still.best
     assert best is not None and best.pairs[0][1] == pytest.approx(W_TRUE, rel=0.005)
     assert still.best_error <= late.error
+
+
+def test_a_step_response_fit_recovers_the_pt2_with_delay_and_its_modal_form() -> None:
+    from controlcore.identification.step_fit import StepFit, fit_step
+
+    true = StepFit(1.0042, 0.112, 0.3, 0.033, 0.0)
+    times = np.arange(0.0, 2.0, 0.004)
+    rng = np.random.default_rng(4)
+    measured = true.step(times, 0.2) + 0.002 * rng.standard_normal(len(times))
+    fit = fit_step(times, measured, 0.2)
+    assert (fit.gain, fit.time_constant, fit.damping) == pytest.approx(
+        (1.0042, 0.112, 0.3), rel=0.03
+    )
+    assert fit.delay == pytest.approx(0.033, rel=0.1)
+    modal = fit.modal()
+    assert list(modal.reals) == sorted(modal.reals)  # each kind sorted by real part
+    assert [s for s, _ in modal.pairs] == sorted(s for s, _ in modal.pairs)
+    # the modal form has the same step response as the fitted transfer function
+    a, b, c = modal.matrices()
+    period = times[1] - times[0]
+    m = expm(np.block([[a, b[:, None]], [np.zeros((1, len(b) + 1))]]) * period)
+    x, response = np.zeros(len(b)), []
+    for _ in times:
+        response.append(float(c @ x))
+        x = m[:-1, :-1] @ x + m[:-1, -1]
+    np.testing.assert_allclose(response, fit.step(times), atol=1e-6)

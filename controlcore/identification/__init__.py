@@ -3,6 +3,7 @@
 from controlcore.identification.convergence import Convergence, ConvergenceMonitor
 from controlcore.identification.iekf import IdentifyingEKF, IEKFSettings, damping_ratio
 from controlcore.identification.modal import ModalModel, pair_step, real_step
+from controlcore.identification.step_fit import StepFit, fit_step
 
 __all__ = [
     "Convergence",
@@ -10,7 +11,9 @@ __all__ = [
     "IEKFSettings",
     "IdentifyingEKF",
     "ModalModel",
+    "StepFit",
     "damping_ratio",
+    "fit_step",
     "pair_step",
     "real_step",
 ]
