@@ -177,3 +177,23 @@ def test_a_step_response_fit_recovers_the_pt2_with_delay_and_its_modal_form() ->
         response.append(float(c @ x))
         x = m[:-1, :-1] @ x + m[:-1, -1]
     np.testing.assert_allclose(response, fit.step(times), atol=1e-6)
+
+
+def test_the_model_follows_when_the_plant_gain_drops_to_half() -> None:
+    rng = np.random.default_rng(5)
+    phi, g, *_ = pair_step(S_TRUE, W_TRUE, B_TRUE, T)
+    ekf = IdentifyingEKF(START, T, IEKFSettings(measurement_noise=1e-4))
+    x, u, next_step, gain, steps_after = np.zeros(2), 0.0, 0.0, 1.0, 0
+    for k in range(int(40 / T)):
+        t = k * T
+        if t >= next_step:
+            u, next_step = rng.uniform(-1, 1), t + rng.uniform(0.05, 0.3)
+            steps_after += t >= 20.0
+        if t >= 20.0:
+            gain = 0.5  # e.g. the robot's speed scaling was halved
+        ekf.update(u, x[0] + 0.01 * rng.standard_normal(), t)
+        x = phi @ x + g @ B_TRUE * gain * u
+        if t >= 20.0 and abs(ekf.model().dc_gain() - 0.5) < 0.05:
+            break
+    assert abs(ekf.model().dc_gain() - 0.5) < 0.05
+    assert steps_after <= 5  # adapted within a few velocity steps (SPEC: 2-3 on real robots)
