@@ -230,3 +230,28 @@ def test_priority_paths_of_different_depth_share_levels() -> None:
     ranks = _ranks({(0,), (0, 0), (0, 1), (1,)})
     assert ranks[(0,)] == ranks[(0, 0)] == 0  # declared 0 inside a 0: the same level
     assert ranks[(0, 1)] == 1 and ranks[(1,)] == 2
+
+
+def test_the_excitation_program_steps_back_and_forth_repeatably() -> None:
+    from controlcore.skills.excitation import StepSchedule
+
+    a, b = StepSchedule(0.05, 0.2, 0.8, seed=3), StepSchedule(0.05, 0.2, 0.8, seed=3)
+    times = np.arange(0.0, 20.0, 0.004)
+    va = np.array([a(t) for t in times])
+    np.testing.assert_array_equal(va, [b(t) for t in times])  # the same seed, the same steps
+    assert np.abs(va).max() <= 0.05 and np.abs(va).min() >= 0.05 / 3
+    changes = np.flatnonzero(np.diff(np.sign(va)))
+    assert len(changes) > 20  # back and forth
+    # steps come in pairs there and back: the commanded displacement returns to zero
+    displacement = np.cumsum(va) * 0.004
+    assert np.abs(displacement).max() < 0.05 * 0.8 + 1e-9
+    runtime = Runtime("ur5", telemetry_capacity=1 << 14)
+    doc = load("excite_z.yaml")
+    record = runtime.run_until_finished(runtime.submit(doc).id, 90.0)
+    assert record.status is RunStatus.SUCCEEDED, record.reason
+    rows, _ = runtime.telemetry.since(0)
+    z = rows["tcp_position"][:, 2]
+    moving = rows[-int(50.0 * 125) :]  # the last 50 s: inside the excitation
+    assert np.ptp(moving["tcp_position"][:, 2]) > 0.01  # it moves along z ...
+    assert np.ptp(moving["tcp_position"][:, 0]) < 0.002  # ... and holds x
+    assert abs(z[-1] - 0.25) < 0.04  # and stays near where it started

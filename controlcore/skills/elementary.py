@@ -9,7 +9,7 @@ when their target is reached within the tolerance.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
@@ -28,6 +28,7 @@ from controlcore.itasc.features.velocity import AngularVelocityFeature, LinearVe
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.task import Task
+from controlcore.skills.excitation import StepSchedule
 from controlcore.skills.parameters import LINEAR_AXES, ROTATION_AXES, Axis
 
 _INDEX = {name: i for i, name in enumerate(LINEAR_AXES)} | {
@@ -44,8 +45,10 @@ class ElementarySkill:
         max_rate: float = math.inf,
         tolerance: float | None = None,
         error_rows: slice = slice(None),
+        schedule: Callable[[float], float] | None = None,
     ) -> None:
         self.constraint = constraint
+        self.schedule = schedule  # reference as a function of the time since entry
         self.max_rate = max_rate  # |rate| cap of the constraint's task [m/s or rad/s]
         self.tolerance = tolerance  # completes when |error| <= tolerance (move to only)
         self.error_rows = error_rows  # the rows the error and tolerance are about
@@ -92,15 +95,20 @@ def build(
         return ElementarySkill(Constraint(name, pose, ProportionalController(values["gain"])))
     frame = frames.resolve(frame_name, tool)
     feature: Feature
+    axis: Axis = values.get("axis", Axis(("z", 1.0)))
+    if kind == "excite":
+        feature = LinearVelocityFeature(tool, frame, ("v" + axis[0],))
+        schedule = StepSchedule(values["speed"], values["min_hold"], values["max_hold"],
+                                int(values["seed"]))  # fmt: skip
+        constraint = Constraint(name, feature, FeedforwardController(), 0.0)
+        return ElementarySkill(constraint, schedule=lambda t: axis[1] * schedule(t))
     if kind in ("move", "move_rotational"):
-        axis: Axis = values["axis"]
         feature_cls = LinearVelocityFeature if kind == "move" else AngularVelocityFeature
         prefix = "v" if kind == "move" else "w"
         feature = feature_cls(tool, frame, (prefix + axis[0][-1],))
         reference = axis[1] * values["speed"]
         return ElementarySkill(Constraint(name, feature, FeedforwardController(), reference))
     if kind in ("push", "push_rotational"):
-        axis = values["axis"]
         if kind == "push":
             feature = ForceFeature(tool, frame, ("f" + axis[0],))
             target = values["force"]

@@ -126,6 +126,8 @@ class ElementaryNode(Node):
         if skill is None:
             raise RuntimeError(f"{self.plan.path} ticked before it was entered")
         ctx = tick.ctx
+        if skill.schedule is not None:
+            skill.constraint.set_reference(skill.schedule(ctx.t - self.entered_at))
         task = skill.constraint.task(ctx.kinematics, ctx.measurement, ctx.dt)
         tick.tasks.append((priority, skill.task(task)))
         was_done = self.done

@@ -71,3 +71,17 @@ kind: hold_pose
 description: Keep the pose the tool had when the skill was entered.
 parameters:
   gain: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.0, maximum: 50.0}
+---
+name: excite
+kind: excite
+description: >
+  Move back and forth along an axis with random velocity steps (pairs of equal steps there and
+  back), to identify the robot's response on that axis.
+parameters:
+  axis: {type: axis, visibility: required}
+  speed: {type: number, unit: m/s, default: 0.05, minimum: 0.0, maximum: 0.5}
+  min_hold: {type: number, unit: s, default: 0.2, minimum: 0.01, maximum: 10.0}
+  max_hold: {type: number, unit: s, default: 0.8, minimum: 0.01, maximum: 10.0}
+  seed: {type: number, unit: "-", visibility: expert, default: 0, minimum: 0, maximum: 1000000,
+         description: "random generator seed (dimensionless): the same seed, the same steps"}
+  frame: {type: frame, visibility: expert, default: world}
