@@ -53,10 +53,6 @@ class ElementarySkill:
         self.tolerance = tolerance  # completes when |error| <= tolerance (move to only)
         self.error_rows = error_rows  # the rows the error and tolerance are about
 
-    @property
-    def name(self) -> str:
-        return self.constraint.name
-
     def task(self, task: Task) -> Task:
         """The constraint's task with its rate capped at ``max_rate`` (direction kept)."""
         norm = math.sqrt(float(task.rate @ task.rate))
