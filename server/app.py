@@ -14,7 +14,7 @@ import controlcore
 from controlcore.runtime.runtime import Runtime
 from server import errors
 from server.loop import ControlLoop
-from server.routes import runs, skills, stream, system
+from server.routes import runs, safety, skills, stream, system
 from server.services import Services
 from server.settings import Settings
 from server.viewer import SceneViewer
@@ -63,6 +63,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(runs.router, prefix=API_PREFIX)
     app.include_router(skills.router, prefix=API_PREFIX)
     app.include_router(stream.router, prefix=API_PREFIX)
+    app.include_router(safety.router, prefix=API_PREFIX)
     web_dir = settings.web_dir
     if (web_dir / "index.html").is_file():
         app.mount("/web", StaticFiles(directory=web_dir), name="web")

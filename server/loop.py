@@ -95,7 +95,10 @@ class ControlLoop:
                 self._overruns += 1
                 next_deadline = now
             if last_start is not None:
-                self._periods.append(now - last_start)
+                gap = now - last_start
+                self._periods.append(gap)
+                if gap > 2.0 * period:  # the robot ran on stale commands meanwhile
+                    self.runtime.report_stall(gap * self.runtime.dt / period)
             last_start = now
             try:
                 self.runtime.step()

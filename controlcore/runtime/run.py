@@ -14,10 +14,11 @@ class RunStatus(enum.StrEnum):
     SUCCEEDED = "succeeded"
     FAILED = "failed"
     STOPPED = "stopped"
+    FAULTED = "faulted"  # ended by the safety layer or the e-stop
 
     @property
     def final(self) -> bool:
-        return self in (RunStatus.SUCCEEDED, RunStatus.FAILED, RunStatus.STOPPED)
+        return self is not RunStatus.QUEUED and self is not RunStatus.RUNNING
 
 
 @dataclass

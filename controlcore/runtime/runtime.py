@@ -30,6 +30,7 @@ from controlcore.robots.description import load_description
 from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord, RunStatus
+from controlcore.runtime.safety import Fault, FaultKind, SafetyConfig, SafetyEvent, SafetyMonitor
 from controlcore.runtime.telemetry import Sample, TelemetryRing
 from controlcore.sensing.bias import estimate_bias
 from controlcore.sensing.tool_gravity import ToolGravity
@@ -81,6 +82,7 @@ class Runtime:
         cell: CellSpec | None = None,
         telemetry_capacity: int = 8192,
         library: SkillLibrary | None = None,
+        safety: SafetyConfig | None = None,
     ) -> None:
         self.profile = load_profile(profile) if isinstance(profile, str) else profile
         self.description = load_description(self.profile)
@@ -108,6 +110,12 @@ class Runtime:
         self._measurement: Measurement = self.cell.reset(np.asarray(self.profile.home, dtype=float))
         self._seq = 0
         self._zero = np.zeros(self.kinematics.nv)
+        self.safety = SafetyMonitor(
+            safety or SafetyConfig(), self.profile, self.kinematics.lower,
+            self.kinematics.upper, self.cell_spec.table.top_height,
+            list(self.cell.cell_model.joint_names),
+        )  # fmt: skip
+        self._idle_fault: Fault | None = None  # reported once while no run is active
         self.tare()  # the robot zeroes its F/T sensor at start
 
     def tare(self, seconds: float = 0.1) -> None:
@@ -141,8 +149,10 @@ class Runtime:
     def submit(self, program: MoveToProgram | ProgramDocument) -> RunRecord:
         """Validate ``program`` against this robot and cell and queue it; returns its record.
 
-        Raises ProgramError (naming the field) before anything is queued.
+        Raises ProgramError (naming the field) before anything is queued, RuntimeStateError
+        while the e-stop is engaged.
         """
+        self._refuse_if_estopped()
         plan: MoveToProgram | ProgramPlan
         if isinstance(program, ProgramDocument):
             plan = plan_program(program, self.library, self.frames.names())
@@ -187,6 +197,41 @@ class Runtime:
         """Fail the active run with ``reason`` and command standstill (control thread only)."""
         self._finish(RunStatus.FAILED, reason)
 
+    def estop(self, reason: str = "e-stop") -> None:
+        """Engage the e-stop (any thread, any state): from the next tick the robot stands
+        still, the active run faults, queued runs are cancelled and new ones are refused
+        until :meth:`reset_estop`."""
+        self.safety.engage(reason)
+
+    def reset_estop(self) -> None:
+        """Release the e-stop; RuntimeStateError if it is not engaged."""
+        if not self.safety.release():
+            raise RuntimeStateError("the e-stop is not engaged")
+
+    @property
+    def estop_engaged(self) -> bool:
+        return self.safety.estop_reason is not None
+
+    def safety_events(self, since: float = -math.inf) -> list[SafetyEvent]:
+        """Faults after simulated time ``since``, oldest first (any thread)."""
+        return self.safety.events(since)
+
+    def report_stall(self, seconds: float) -> None:
+        """The caller could not run the tick for ``seconds`` of wall clock (control thread):
+        the robot would have run on stale commands, so the active run faults past the
+        watchdog."""
+        cycles = seconds / self.dt
+        if cycles >= self.safety.config.watchdog_cycles:
+            self._fault(
+                Fault(FaultKind.COMMAND_STALE, f"no new command for {seconds * 1e3:.0f} ms "
+                                               f"({cycles:.0f} cycles)"),
+            )  # fmt: skip
+
+    def _refuse_if_estopped(self) -> None:
+        reason = self.safety.estop_reason
+        if reason is not None:
+            raise RuntimeStateError(f"the e-stop is engaged ({reason}); reset it first")
+
     def active_bands(self) -> list[tuple[str, dict[str, float | int]]]:
         """(path, PPC band state) of the active program's force constraints (any thread)."""
         active = self._active
@@ -200,6 +245,13 @@ class Runtime:
         if active is None or not isinstance(active.skill, ProgramExecutor):
             return []
         return active.skill.monitor_values()
+
+    def active_paths(self) -> list[str]:
+        """Paths of the active program's active skills, root first (any thread)."""
+        active = self._active
+        if active is None or not isinstance(active.skill, ProgramExecutor):
+            return []
+        return active.skill.active_paths()
 
     def active_solve(self) -> tuple[str, Resolution | None] | None:
         """Id and last resolution of the active run, read together (safe from any thread)."""
@@ -230,7 +282,13 @@ class Runtime:
         kin.update(m.q)
         tared = m.wrench - self.ft_bias
         contact = self.tool_gravity.contact(tared, kin.placement(SENSOR_FRAME)[1])
-        resolution = self._run_tick(m._replace(wrench=contact))
+        fault = self.safety.check(m.t, m.q, contact, kin.placement(TCP_FRAME)[0])
+        if fault is None:
+            self._idle_fault = None
+            resolution = self._run_tick(m._replace(wrench=contact))
+        else:
+            self._fault(fault)
+            resolution = None
         if resolution is None:
             qd, scale, residual, damping = self._zero, 1.0, 0.0, 0.0
         else:
@@ -272,9 +330,16 @@ class Runtime:
             )
             self._finish(final, result.reason)
             return None
+        for level in result.levels:
+            for task in level:
+                if not np.all(np.isfinite(task.rate)):
+                    self._fault(Fault(FaultKind.NON_FINITE, f"constraint {task.name} "
+                                      f"commanded {task.rate.tolist()}"))  # fmt: skip
+                    return None
         resolution = self.resolver.resolve(result.levels, m.q)
         if not math.isfinite(float(resolution.qd @ resolution.qd)):
-            self._finish(RunStatus.FAILED, "solver produced a non-finite joint velocity")
+            self._fault(Fault(FaultKind.NON_FINITE, "the solver produced a non-finite joint "
+                              "velocity"))  # fmt: skip
             return None
         active.resolution = resolution
         return resolution
@@ -305,7 +370,34 @@ class Runtime:
         self._active = _Active(record, skill, m.t)
         return self._active
 
-    def _finish(self, status: RunStatus, reason: str) -> None:
+    def _fault(self, fault: Fault) -> None:
+        """End the active run with ``fault`` (or, with none active, report it once), stop the
+        robot at once and, for an e-stop, cancel the queued runs."""
+        active = self._active
+        if fault.kind is FaultKind.ESTOP:
+            self.cell.halt()
+            for start in list(self._pending):
+                self._cancel_pending(_Stop(start.run_id, f"cancelled: {fault}"))
+        if active is None:
+            if fault != self._idle_fault:
+                self._idle_fault = fault
+                self.safety.record(self._measurement.t, fault, None)
+                log.warning("safety: %s", fault)
+            if self._pending:  # the next run cannot start while the fault holds
+                start = self._pending.popleft()
+                with self._lock:
+                    record = self._runs[start.run_id]
+                    record.status = RunStatus.FAULTED
+                    record.reason = f"could not start: {fault}"
+                    record.started_at = record.ended_at = self._measurement.t
+            return
+        self._idle_fault = fault  # a fault that holds on is not reported again when idle
+        self.safety.record(self._measurement.t, fault, active.record.id)
+        log.warning("run %s faulted: %s", active.record.id, fault)
+        self.cell.halt()
+        self._finish(RunStatus.FAULTED, str(fault), fault)
+
+    def _finish(self, status: RunStatus, reason: str, fault: Fault | None = None) -> None:
         active = self._active
         if active is None:
             return
@@ -326,6 +418,10 @@ class Runtime:
             if isinstance(skill, ProgramExecutor):
                 record.events = [{"t": e.t, "path": e.path, "event": e.event} for e in skill.events]
                 record.force_events = list(skill.force_events)
+            if fault is not None:
+                record.events.append({"t": record.ended_at, "path": "safety",
+                                      "event": f"fault:{fault.kind.value}",
+                                      "reason": fault.reason})  # fmt: skip
             self._forget_old_runs()
 
     def _forget_old_runs(self) -> None:

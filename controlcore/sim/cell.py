@@ -96,6 +96,8 @@ class SimCell:
             Measurement(0.0, self._zero, self._zero, np.zeros(6)),
         )
         self._q_ref = np.zeros(self.nq)
+        self._dropout = 0  # cycles the feedback stays frozen (fault injection)
+        self._last: Measurement | None = None
         self.reset(np.asarray(profile.home, dtype=float))
 
     @property
@@ -118,6 +120,7 @@ class SimCell:
         self._command.fill(self._zero)
         sample = self._sample()
         self._feedback.fill(sample)
+        self._last, self._dropout = sample, 0
         return sample
 
     def step(self, qd_command: Vector) -> Measurement:
@@ -132,7 +135,26 @@ class SimCell:
             np.maximum(q_ref, self._lower, out=q_ref)
             self.data.ctrl[:] = q_ref
         mujoco.mj_step(self.model, self.data, nstep=self.substeps)
-        return self._feedback.push(self._sample())
+        fresh = self._feedback.push(self._sample())
+        if self._dropout > 0 and self._last is not None:
+            self._dropout -= 1
+            return self._last  # the robot repeats its last report
+        self._last = fresh
+        return fresh
+
+    def halt(self) -> None:
+        """Stop now: the commands still on their way to the robot are discarded (as a
+        protective stop does), so the servos hold from the next cycle."""
+        self._command.fill(self._zero)
+        if not self._velocity_interface:
+            self._q_ref[:] = self.data.qpos[self._qi]
+
+    def drop_feedback(self, cycles: int) -> None:
+        """Fault injection: the next ``cycles`` reports repeat the last one (a stalled sensor
+        or a lost connection), while the physics goes on."""
+        if cycles < 0:
+            raise ConfigurationError(f"dropout cycles must be >= 0, got {cycles}")
+        self._dropout = cycles
 
     def _sample(self) -> Measurement:
         d = self.data

@@ -287,6 +287,7 @@ class ProgramExecutor:
         self.force_events: list[dict[str, float | str]] = []  # PPC safeguard activations
         self._seen: dict[str, int] = {}  # activations already copied, per constraint
         self._target_snapshot: pin.SE3 | None = None
+        self._active_snapshot: list[str] = []
 
     def signal(self, event: str) -> None:
         """An external event; it counts from the next tick on, for ``external`` monitors of
@@ -320,6 +321,7 @@ class ProgramExecutor:
     def _publish(self) -> None:
         """Snapshots for readers on other threads (replaced whole, never mutated)."""
         active = self.root.active()
+        self._active_snapshot = [n.plan.path for n in active]
         self._monitor_snapshot = [(m.name, m.event, m.value) for n in active for m in n.monitors]
         bands = []
         for node in active:
@@ -361,6 +363,10 @@ class ProgramExecutor:
     def bands(self) -> list[tuple[str, dict[str, float | int]]]:
         """(path, band state) of every active PPC force constraint (any thread)."""
         return self._band_snapshot
+
+    def active_paths(self) -> list[str]:
+        """Paths of the active nodes at the last tick, root first (any thread)."""
+        return self._active_snapshot
 
     def monitor_values(self) -> list[tuple[str, str, float]]:
         """(path, event, value) of every active monitor at the last tick (any thread)."""

@@ -39,6 +39,8 @@ def create_run(body: RunCreate, services: ServicesDep) -> RunOut:
         raise HTTPException(
             status.HTTP_422_UNPROCESSABLE_CONTENT, program_error_detail(exc)
         ) from exc
+    except RuntimeStateError as exc:  # the e-stop is engaged
+        raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from exc
     return RunOut.of(record)
 
 
