@@ -44,6 +44,9 @@ class ControlLoop:
             raise ValueError(f"realtime_factor must be > 0, got {realtime_factor}")
         self.runtime = runtime
         self.period = runtime.dt / realtime_factor
+        # paced like the robot itself: a stall of the loop is a stale command (the command
+        # watchdog applies); faster than real time the simulated robot waits for the loop
+        self.wall_clock = realtime_factor <= 1.0
         self._periods: deque[float] = deque(maxlen=window)
         self._ticks_us: deque[float] = deque(maxlen=window)
         self._ticks = 0
@@ -97,8 +100,8 @@ class ControlLoop:
             if last_start is not None:
                 gap = now - last_start
                 self._periods.append(gap)
-                if gap > 2.0 * period:  # the robot ran on stale commands meanwhile
-                    self.runtime.report_stall(gap * self.runtime.dt / period)
+                if gap > 2.0 * period and self.wall_clock:  # a robot ran on stale commands
+                    self.runtime.report_stall(gap)
             last_start = now
             try:
                 self.runtime.step()
