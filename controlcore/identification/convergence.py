@@ -8,7 +8,6 @@ while the error falls, and a model "converged" there has learned nothing.
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,13 +30,17 @@ class Convergence:
 
 
 class ConvergenceMonitor:
-    """Feed it every prediction error; ``window`` samples of Bartlett (triangular) weights."""
+    """Feed it every prediction error (:meth:`add`, cheap) and evaluate when a reading is
+    wanted (:meth:`evaluate`, e.g. a few times a second); ``window`` samples of Bartlett
+    (triangular) weights, largest in the middle of the window."""
 
     def __init__(self, ekf: IdentifyingEKF, window: int = 500) -> None:
         if window < 2:
             raise ValueError("the error window needs at least 2 samples")
         self.ekf = ekf
-        self.errors: deque[float] = deque(maxlen=window)
+        self.window = window
+        self._ring = np.zeros(window)
+        self._count = 0
         weights = np.bartlett(window + 2)[1:-1]  # no zero weights at the ends
         self.weights = weights / weights.sum()
         self._norm: float | None = None
@@ -45,8 +48,21 @@ class ConvergenceMonitor:
         self.best_error = float("inf")
         self.best: ModalModel | None = None
 
+    @property
+    def full(self) -> bool:
+        """The error window holds ``window`` samples."""
+        return self._count >= self.window
+
+    def add(self, error: float) -> None:
+        self._ring[self._count % self.window] = abs(error)
+        self._count += 1
+
     def update(self, error: float, t: float) -> Convergence:
-        self.errors.append(abs(error))
+        """:meth:`add` and :meth:`evaluate` in one."""
+        self.add(error)
+        return self.evaluate(t)
+
+    def evaluate(self, t: float) -> Convergence:
         p = self.ekf.P[self.ekf.n :, self.ekf.n :]
         frob = float(np.linalg.norm(p))
         growth = 0.0
@@ -55,10 +71,14 @@ class ConvergenceMonitor:
         self._norm, self._t = frob, t
         # with no information P grows at about rho sqrt(n) per second (the process noise alone)
         informative = growth < 0.5 * self.ekf.settings.rho * np.sqrt(p.shape[0])
-        full = len(self.errors) == self.errors.maxlen
-        w = self.weights[-len(self.errors) :]
-        windowed = float(np.dot(w / w.sum(), np.asarray(self.errors)))
-        if informative and full and windowed < self.best_error:
+        n = min(self._count, self.window)
+        if n == 0:
+            windowed = float("inf")
+        else:
+            errors = np.roll(self._ring, -self._count)[-n:] if n == self.window else self._ring[:n]
+            w = self.weights[-n:]
+            windowed = float(np.dot(w / w.sum(), errors))
+        if informative and n == self.window and windowed < self.best_error:
             self.best_error = windowed
             self.best = self.ekf.model()
             self.ekf.remember_good()

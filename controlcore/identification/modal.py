@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 Vector = NDArray[np.float64]
@@ -59,6 +60,7 @@ class ModalModel:
         return float(-c @ np.linalg.solve(a, b)) + self.d
 
 
+@njit(cache=True)
 def pair_step(
     s: float, w: float, b: Vector, T: float
 ) -> tuple[Vector, Vector, Vector, Vector, Vector, Vector]:
@@ -77,6 +79,7 @@ def pair_step(
     return phi, g, dphi_ds, dphi_dw, dgb_ds, dgb_dw
 
 
+@njit(cache=True)
 def real_step(r: float, T: float) -> tuple[float, float, float, float]:
     """Exact ZOH step of a real pole: phi, gamma (per unit b), dphi/dr, dgamma/dr."""
     phi = math.exp(r * T)

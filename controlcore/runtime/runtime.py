@@ -116,6 +116,8 @@ class Runtime:
             list(self.cell.cell_model.joint_names),
         )  # fmt: skip
         self._idle_fault: Fault | None = None  # reported once while no run is active
+        self._watch: str | None = None  # see watch()
+        self._model_errors: dict[str, float] = {}  # see publish_model_error()
         self.tare()  # the robot zeroes its F/T sensor at start
 
     def tare(self, seconds: float = 0.1) -> None:
@@ -251,7 +253,35 @@ class Runtime:
         active = self._active
         if active is None or not isinstance(active.skill, ProgramExecutor):
             return []
-        return active.skill.active_paths()
+        return [path for path, _ in active.skill.active_nodes()]
+
+    def watch(self, selector: str | None) -> None:
+        """Mark telemetry samples while a skill is active (any thread): ``selector`` is a
+        skill name (any node of that skill) or a node path prefix (``program.root...``);
+        ``"*"`` marks every tick of every run, ``None`` none."""
+        self._watch = selector
+
+    def publish_model_error(self, model: str, error: float) -> None:
+        """The latest error of the identified model ``model`` (any thread); monitors of kind
+        ``model_error_below`` read it from the next tick."""
+        self._model_errors[model] = error
+
+    def model_errors(self) -> dict[str, float]:
+        return dict(self._model_errors)
+
+    def _watched(self) -> bool:
+        selector = self._watch
+        active = self._active
+        if selector is None or active is None:
+            return False
+        if selector == "*":
+            return True
+        if not isinstance(active.skill, ProgramExecutor):
+            return False
+        return any(
+            name == selector or path.startswith(selector)
+            for path, name in active.skill.active_nodes()
+        )
 
     def active_solve(self) -> tuple[str, Resolution | None] | None:
         """Id and last resolution of the active run, read together (safe from any thread)."""
@@ -298,12 +328,14 @@ class Runtime:
         q_true, deflection = self.cell.true_q(), self.cell.plate_deflection()
         self._measurement = self.cell.step(qd)
         tcp_position, tcp_rotation = kin.placement(TCP_FRAME)
+        jacobian = kin.jacobian(TCP_FRAME)
         self._seq += 1
         self.telemetry.append(
             Sample(
                 self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
                 q_true, qd, tcp_position, tcp_rotation, tared,
-                scale, residual, damping, deflection,
+                scale, residual, damping, deflection, jacobian @ qd, jacobian @ m.qd,
+                self._watched(),
             )
         )  # fmt: skip
 
@@ -322,7 +354,7 @@ class Runtime:
             active = self._begin(self._pending.popleft(), m)
         if active is None:
             return None
-        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics)
+        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics, self._model_errors)
         result = active.skill.tick(ctx)
         if result.status is not SkillStatus.RUNNING:
             final = (

@@ -31,6 +31,9 @@ class Sample(NamedTuple):
     top_residual: float  # residual of the highest priority level (units of its tasks)
     damping: float  # largest damping the solver applied (0 away from singularities)
     plate_deflection: float  # downward deflection of the plate from rest, with q_true [m]
+    twist_cmd: Vector  # (6,) commanded tcp twist J(q) qd_cmd, world axes [m/s, rad/s]
+    twist: Vector  # (6,) measured tcp twist J(q) qd [m/s, rad/s]
+    watched: bool  # an observed skill (see Runtime.watch) was active in this tick
 
 
 def _dtype(nq: int) -> np.dtype:
@@ -50,6 +53,9 @@ def _dtype(nq: int) -> np.dtype:
             ("top_residual", np.float64),
             ("damping", np.float64),
             ("plate_deflection", np.float64),
+            ("twist_cmd", np.float64, (6,)),
+            ("twist", np.float64, (6,)),
+            ("watched", np.bool_),
         ]
     )
 
@@ -67,7 +73,7 @@ class TelemetryRing:
         row = (
             s.seq, s.t, s.tick_us, s.q, s.qd, s.q_true, s.qd_cmd,
             s.tcp_position, s.tcp_rotation, s.wrench, s.limit_scale, s.top_residual, s.damping,
-            s.plate_deflection,
+            s.plate_deflection, s.twist_cmd, s.twist, s.watched,
         )  # fmt: skip
         with self._lock:
             self._buf[self._count % self.capacity] = row
@@ -111,4 +117,7 @@ def _to_sample(row: np.void) -> Sample:
         top_residual=float(row["top_residual"]),
         damping=float(row["damping"]),
         plate_deflection=float(row["plate_deflection"]),
+        twist_cmd=np.array(row["twist_cmd"]),
+        twist=np.array(row["twist"]),
+        watched=bool(row["watched"]),
     )

@@ -8,6 +8,7 @@ controller gets back is the measurement ``feedback_delay_cycles`` old, as from a
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import mujoco
@@ -97,6 +98,7 @@ class SimCell:
         )
         self._q_ref = np.zeros(self.nq)
         self._dropout = 0  # cycles the feedback stays frozen (fault injection)
+        self._speed_scaling = 1.0
         self._last: Measurement | None = None
         self.reset(np.asarray(profile.home, dtype=float))
 
@@ -125,7 +127,7 @@ class SimCell:
 
     def step(self, qd_command: Vector) -> Measurement:
         """Run one control cycle with the joint velocity command ``qd_command`` [rad/s]."""
-        applied = self._command.push(qd_command.copy())
+        applied = self._command.push(qd_command * self._speed_scaling)
         if self._velocity_interface:
             self.data.ctrl[:] = applied
         else:  # position increments, extrapolated from the last commanded position
@@ -141,6 +143,17 @@ class SimCell:
             return self._last  # the robot repeats its last report
         self._last = fresh
         return fresh
+
+    @property
+    def speed_scaling(self) -> float:
+        """The robot's speed override (the pendant's slider): commands are scaled by it."""
+        return self._speed_scaling
+
+    @speed_scaling.setter
+    def speed_scaling(self, value: float) -> None:
+        if not (math.isfinite(value) and 0.0 < value <= 1.0):
+            raise ConfigurationError(f"speed_scaling must be in (0, 1], got {value}")
+        self._speed_scaling = float(value)
 
     def halt(self) -> None:
         """Stop now: the commands still on their way to the robot are discarded (as a

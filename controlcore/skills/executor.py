@@ -85,7 +85,7 @@ class Node:
         ctx = tick.ctx
         since_entry = frozenset(e for e, t in tick.external if t >= self.entered_at)
         inputs = MonitorInput(ctx.kinematics, ctx.measurement, ctx.dt, ctx.t - self.entered_at,
-                              since_entry, self.errors())  # fmt: skip
+                              since_entry, self.errors(), ctx.models)  # fmt: skip
         fired = set()
         for m in self.monitors:
             if m.update(inputs):
@@ -287,7 +287,7 @@ class ProgramExecutor:
         self.force_events: list[dict[str, float | str]] = []  # PPC safeguard activations
         self._seen: dict[str, int] = {}  # activations already copied, per constraint
         self._target_snapshot: pin.SE3 | None = None
-        self._active_snapshot: list[str] = []
+        self._active_snapshot: list[tuple[str, str]] = []
 
     def signal(self, event: str) -> None:
         """An external event; it counts from the next tick on, for ``external`` monitors of
@@ -321,7 +321,7 @@ class ProgramExecutor:
     def _publish(self) -> None:
         """Snapshots for readers on other threads (replaced whole, never mutated)."""
         active = self.root.active()
-        self._active_snapshot = [n.plan.path for n in active]
+        self._active_snapshot = [(n.plan.path, n.plan.skill) for n in active]
         self._monitor_snapshot = [(m.name, m.event, m.value) for n in active for m in n.monitors]
         bands = []
         for node in active:
@@ -364,8 +364,8 @@ class ProgramExecutor:
         """(path, band state) of every active PPC force constraint (any thread)."""
         return self._band_snapshot
 
-    def active_paths(self) -> list[str]:
-        """Paths of the active nodes at the last tick, root first (any thread)."""
+    def active_nodes(self) -> list[tuple[str, str]]:
+        """(path, skill name) of the active nodes at the last tick, root first (any thread)."""
         return self._active_snapshot
 
     def monitor_values(self) -> list[tuple[str, str, float]]:

@@ -4,8 +4,9 @@ Every monitor has a current value (shown in telemetry) and fires when the value 
 threshold: force and torque thresholds along a signed axis of a frame (the wrench the tool
 exerts, after tool-gravity compensation, low-pass filtered and required for 20 ms, so sensor
 noise does not fire them), a duration, a control error below
-a threshold, an external event set through the API, and a fault when the contact force
-exceeds a limit; position / orientation reached within a tolerance.
+a threshold, an identified model's error below a threshold (published by an identification
+job), an external event set through the API, and a fault when the contact force exceeds a
+limit; position / orientation reached within a tolerance.
 """
 
 from __future__ import annotations
@@ -61,7 +62,7 @@ class Monitor:
 class MonitorInput:
     """What monitors read in one tick."""
 
-    __slots__ = ("dt", "elapsed", "errors", "external", "kinematics", "measurement")
+    __slots__ = ("dt", "elapsed", "errors", "external", "kinematics", "measurement", "models")
 
     def __init__(
         self,
@@ -71,6 +72,7 @@ class MonitorInput:
         elapsed: float,
         external: frozenset[str],
         errors: Mapping[str, Callable[[], float]],
+        models: Mapping[str, float],
     ) -> None:
         self.kinematics = kinematics
         self.measurement = measurement
@@ -78,6 +80,7 @@ class MonitorInput:
         self.elapsed = elapsed  # time since the monitored skill was entered [s]
         self.external = external  # external events raised since the skill was entered
         self.errors = errors  # control error of each child skill by name
+        self.models = models  # published identification errors by model name
 
 
 def build_monitor(
@@ -131,6 +134,11 @@ def build_monitor(
     if kind == "control_error":
         child, threshold = str(fields["constraint"]), float(fields["threshold"])
         return Monitor(name, event, lambda i: i.errors[child](), lambda v: v <= threshold)
+    if kind == "model_error_below":
+        model, threshold = str(fields["model"]), float(fields["threshold"])
+        return Monitor(
+            name, event, lambda i: i.models.get(model, math.inf), lambda v: v <= threshold
+        )
     if kind == "external":
         return Monitor(name, event, lambda i: float(event in i.external), lambda v: v > 0.5)
     if kind == "fault":

@@ -340,6 +340,8 @@ def _monitor_fields(kind: str) -> dict[str, ParameterSpec]:
         "duration": {"seconds": _NUMBER},
         "control_error": {"constraint": ParameterSpec(type=ParameterType.TEXT),
                           "threshold": _NUMBER},
+        "model_error_below": {"model": ParameterSpec(type=ParameterType.TEXT),
+                              "threshold": _NUMBER},
         "external": {},
         "fault": {"threshold": _NUMBER},
     }[kind]  # fmt: skip

@@ -47,7 +47,7 @@ class MonitorSpec(_Model):
 
     kind: Literal[
         "force_threshold", "torque_threshold", "position_reached", "orientation_reached",
-        "duration", "control_error", "external", "fault",
+        "duration", "control_error", "model_error_below", "external", "fault",
     ]  # fmt: skip
     event: str = Field(min_length=1)
     axis: str | None = Field(None, description="force/torque: signed axis of the frame")
@@ -59,6 +59,9 @@ class MonitorSpec(_Model):
     rpy: Any = Field(None, description="orientation_reached: roll, pitch, yaw in the frame")
     seconds: Any = Field(None, description="duration [s]")
     constraint: str | None = Field(None, description="control_error: the child skill's name")
+    model: str | None = Field(
+        None, description="model_error_below: name of the identified model (m/s or rad/s)"
+    )
 
 
 class Transition(_Model):

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import enum
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from types import MappingProxyType
 from typing import NamedTuple, Protocol
 
 from controlcore.itasc.task import Task
@@ -24,6 +25,7 @@ class TickContext(NamedTuple):
     dt: float  # control period [s]
     measurement: Measurement
     kinematics: RobotKinematics
+    models: Mapping[str, float] = MappingProxyType({})  # published model errors, by name
 
 
 class TickResult(NamedTuple):
