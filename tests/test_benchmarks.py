@@ -56,3 +56,15 @@ def test_force_transfer_reports_every_cell_in_its_format(tmp_path: Path) -> None
     assert all(r["overshoot_n"] <= 3.0 for r in ppc)  # never more than D above the target
     summary = result["summary"]
     assert isinstance(summary, dict) and set(summary) == {"ppc", "impedance"}
+
+
+def test_iekf_identify_reports_the_reference_case_and_every_robot(tmp_path: Path) -> None:
+    result = run("iekf_identify.py", "--minutes", "1", "--robots", "ur5", tmp=tmp_path)
+    assert isinstance(result["realtime_factor"], float) and result["realtime_factor"] > 0
+    cases = result["cases"]
+    assert isinstance(cases, list) and [c["robot"] for c in cases] == ["ur5"]
+    [case] = cases
+    assert {"robot", "converged_after_s", "model_error", "adapt_steps", "overlay"} <= set(case)
+    assert case["model_error"] < 0.001  # it converged, below the threshold it reports
+    overlay = case["overlay"]
+    assert len(overlay["t"]) == len(overlay["measured"]) == len(overlay["model"]) > 100

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from scipy import signal
 
 from controlcore.errors import ConfigurationError
 from controlcore.identification.convergence import Convergence, ConvergenceMonitor
@@ -119,9 +120,11 @@ class Reading:
     t: float  # simulated time [s]
     samples: int
     error: float  # windowed mean absolute output error
-    signal: float  # the error as a convergence signal: the last one counted (full window,
-    # informative data), infinite before the first
-    best_error: float
+    simulation_error: float  # mean |y - y_model| of the model run from rest over the last
+    # window (after a window of warm-up): what the model predicts without the filter's help
+    signal: float  # the simulation error as a convergence signal: the last one counted (full
+    # window, informative data), infinite before the first
+    best_error: float  # the lowest counted simulation error
     trace: float
     frobenius: float
     informative: bool
@@ -153,6 +156,7 @@ class IdentificationState:
             "missed": self.missed,
             "t": latest.t if latest else None,
             "error": _finite(latest.error) if latest else None,
+            "simulation_error": _finite(latest.simulation_error) if latest else None,
             "signal": _finite(latest.signal) if latest else None,
             "best_error": _finite(latest.best_error) if latest else None,
             "trace": latest.trace if latest else None,
@@ -192,6 +196,9 @@ class IdentificationJob:
         self._history: deque[Reading] = deque(maxlen=HISTORY)
         self._latest: Reading | None = None
         self._signal = math.inf
+        self._best: tuple[float, ModalModel] | None = None
+        self._io = np.zeros((2 * window, 2))  # the last inputs and outputs, for the simulation
+        self._io_count = 0
 
     def poll(self, runtime: Runtime) -> Reading | None:
         """Feed the rows the runtime's telemetry gained since the last poll and publish the
@@ -216,8 +223,11 @@ class IdentificationJob:
         y = watched["twist"][:, self._axis] / vs
         t = watched["t"] / ts
         reading = None
+        io, size = self._io, len(self._io)
         for k in range(len(t)):
             self.monitor.add(self.ekf.update(float(u[k]), float(y[k]), float(t[k])))
+            io[self._io_count % size] = u[k], y[k]
+            self._io_count += 1
             now = float(watched["t"][k])
             if now >= self._next_reading:
                 self._next_reading = now + self.spec.evaluate_every
@@ -227,10 +237,15 @@ class IdentificationJob:
 
     def _read(self, c: Convergence, t: float) -> Reading:
         vs, ts = self.spec.speed_scale, self.spec.time_scale
-        if c.informative and self.monitor.full:
-            self._signal = c.error * vs
+        simulation = self._simulation_error() * vs
+        if c.informative and self.monitor.full and math.isfinite(simulation):
+            self._signal = simulation
+            if self._best is None or simulation < self._best[0]:
+                self._best = (simulation, self.ekf.model())
+        best_error = self._best[0] if self._best else math.inf
         reading = Reading(
-            t, self._samples, c.error * vs, self._signal, c.best_error * vs, c.trace, c.frobenius,
+            t, self._samples, c.error * vs, simulation, self._signal, best_error, c.trace,
+            c.frobenius,
             c.informative, tuple(p / ts for p in self.ekf.model().poles),
         )  # fmt: skip
         self._history.append(reading)
@@ -242,8 +257,29 @@ class IdentificationJob:
         return scale_model(self.ekf.model(), 1.0 / self.spec.time_scale)
 
     def best(self) -> ModalModel | None:
-        best = self.monitor.best
-        return None if best is None else scale_model(best, 1.0 / self.spec.time_scale)
+        """The model with the lowest counted simulation error so far (physical units)."""
+        return (
+            None if self._best is None else scale_model(self._best[1], 1.0 / self.spec.time_scale)
+        )
+
+    def _simulation_error(self) -> float:
+        """The current model run from rest over the stored inputs; the first half of them
+        lets its initial transient pass, the second half is scored (filter units)."""
+        size = len(self._io)
+        if self._io_count < size:
+            return math.inf
+        io = np.roll(self._io, -(self._io_count % size), axis=0)
+        model = self.ekf.model()
+        a, b, c = model.matrices()
+        period = self.period / self.spec.time_scale
+        ad, bd, cd, dd, _ = signal.cont2discrete(
+            (a, b[:, None], c[None, :], np.array([[model.d]])), period
+        )
+        num, den = signal.ss2tf(ad, bd, cd, dd)
+        predicted = signal.lfilter(num[0], den, io[:, 0])
+        half = size // 2
+        error = float(np.mean(np.abs(predicted[half:] - io[half:, 1])))
+        return error if math.isfinite(error) else math.inf
 
     def state(self, history: bool = False) -> IdentificationState:
         return IdentificationState(
