@@ -35,7 +35,7 @@ from controlcore.skills.document import ProgramDocument
 SPEED = 0.05  # excitation speed [m/s]
 THRESHOLD = 0.02 * SPEED  # model error that counts as converged [m/s]
 MAX_SECONDS = 300.0  # give up after five simulated minutes
-WINDOW = 1.5  # error window [s], about three excitation steps
+WINDOW = 1.0  # error window [s], about two excitation steps
 EXCITE = {"name": "excite_z", "kind": "concurrency", "children": [
     {"skill": "excite", "priority": 0, "values": {"axis": "z", "speed": SPEED, "min_hold": 0.2,
                                                    "max_hold": 0.8}},
@@ -84,7 +84,9 @@ def free_run(model: ModalModel, u: np.ndarray, period: float) -> np.ndarray:
 def robot_case(robot: str) -> dict[str, Any]:
     runtime = Runtime(robot, telemetry_capacity=1 << 19)
     runtime.watch("excite_z")
-    job = IdentificationJob(IdentificationSpec(model="z", window=WINDOW), runtime.dt)
+    job = IdentificationJob(
+        IdentificationSpec(model="z", window=WINDOW, evaluate_every=0.1), runtime.dt
+    )
     program = {"name": "excite", "skills": [EXCITE], "timeout": MAX_SECONDS + 120.0,
                "root": {"skill": "excite_z"}}  # fmt: skip
     run_id = runtime.submit(ProgramDocument.model_validate(program)).id

@@ -263,22 +263,25 @@ class IdentificationJob:
         )
 
     def _simulation_error(self) -> float:
-        """The current model run from rest over the stored inputs; the first half of them
-        lets its initial transient pass, the second half is scored (filter units)."""
+        """The current model run from rest over the last stored inputs: the last window is
+        scored, after a warm-up of five of the model's slowest time constants (at most a
+        window) that lets its initial transient pass (filter units)."""
         size = len(self._io)
+        half = size // 2
         if self._io_count < size:
             return math.inf
-        io = np.roll(self._io, -(self._io_count % size), axis=0)
         model = self.ekf.model()
-        a, b, c = model.matrices()
         period = self.period / self.spec.time_scale
+        slowest = min(abs(p.real) for p in model.poles)
+        warmup = half if slowest <= 0.0 else min(half, math.ceil(5.0 / slowest / period))
+        io = np.roll(self._io, -(self._io_count % size), axis=0)[half - warmup :]
+        a, b, c = model.matrices()
         ad, bd, cd, dd, _ = signal.cont2discrete(
             (a, b[:, None], c[None, :], np.array([[model.d]])), period
         )
         num, den = signal.ss2tf(ad, bd, cd, dd)
         predicted = signal.lfilter(num[0], den, io[:, 0])
-        half = size // 2
-        error = float(np.mean(np.abs(predicted[half:] - io[half:, 1])))
+        error = float(np.mean(np.abs(predicted[warmup:] - io[warmup:, 1])))
         return error if math.isfinite(error) else math.inf
 
     def state(self, history: bool = False) -> IdentificationState:
