@@ -119,3 +119,16 @@ def test_model_error_monitors_and_specs_are_checked() -> None:
         IdentificationSpec(time_scale=0.0)
     with pytest.raises(ConfigurationError, match=r"identification\.initial"):
         IdentificationSpec(pairs=2, initial=ref.START)
+
+
+def test_the_reference_plant_under_output_noise_of_sigma_half() -> None:
+    rate = 125.0
+    # slow parameter noise for noisy data; the feedthrough of a velocity response is zero
+    settings = IEKFSettings(rho=1e-3, measurement_noise=0.25, estimate_feedthrough=False)
+    ekf = IdentifyingEKF(ref.START, 1.0 / rate, settings)
+    for t, u, y in ref.samples(rate, 600.0, noise=0.5):
+        ekf.update(u, y, t)
+    (s, w), s_true = ekf.model().pairs[0], ref.true_pair()
+    assert w == pytest.approx(s_true[1], rel=0.03)  # the resonance is found
+    assert abs(s - s_true[0]) < 0.05  # its decay rate to 0.05 / s (true 0.027 / s)
+    # (the extra real pole is not determined by such data, nor, with it, the static gain)

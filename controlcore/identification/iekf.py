@@ -31,6 +31,7 @@ class IEKFSettings:
     max_gap: float = 10.0  # in nominal sample periods
     max_trace: float = 1e8  # divergence: trace(P) beyond this
     propagation: str = "exact"  # "exact" or "euler" (only to show the Euler bias)
+    estimate_feedthrough: bool = True  # False: d stays at the initial model's value
 
 
 class IdentifyingEKF:
@@ -50,6 +51,8 @@ class IdentifyingEKF:
         self.P[self.n :, self.n :] = (
             np.eye(len(self.theta)) * self.settings.initial_parameter_variance
         )
+        if not self.settings.estimate_feedthrough:
+            self.P[-1, -1] = 0.0
         self._last_t: float | None = None
         self._last_u = 0.0
         self._good = (self.theta.copy(), self.P.copy())
@@ -85,6 +88,7 @@ class IdentifyingEKF:
         innovation, status = ekf_step(
             self.x, self.theta, self.P, self._last_u, u, y, dt, self.n_pairs, self.n_reals,
             s.rho, s.measurement_noise, s.max_trace, s.propagation == "euler",
+            s.estimate_feedthrough,
         )  # fmt: skip
         self._last_u = u
         if status == DIVERGED:

@@ -73,16 +73,18 @@ def ekf_step(
     noise: float,
     max_trace: float,
     euler: bool,
+    estimate_d: bool,
 ) -> tuple[float, int]:
     """One sample: propagate over ``T`` with the input held since the last sample, then
     correct with ``y`` measured now (``u`` is the input from now on, for the feedthrough).
-    Updates x, theta, P in place unless the result diverges; returns (innovation, status)."""
+    Updates x, theta, P in place unless the result diverges; returns (innovation, status).
+    With ``estimate_d`` false the feedthrough keeps its value (its variance must be zero)."""
     n = x.shape[0]
     p = theta.shape[0]
     m = n + p
     f, F = propagate(x, theta, u_held, T, n_pairs, n_reals, euler)
     Pp = F @ P @ F.T
-    for i in range(n, m):
+    for i in range(n, m if estimate_d else m - 1):
         Pp[i, i] += rho * T
     h = np.zeros(m)
     for i in range(n_pairs):
