@@ -36,6 +36,7 @@ from controlcore.sensing.bias import estimate_bias
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, cell_frames
+from controlcore.skills.board import Board
 from controlcore.skills.document import ProgramDocument
 from controlcore.skills.executor import ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
@@ -117,7 +118,7 @@ class Runtime:
         )  # fmt: skip
         self._idle_fault: Fault | None = None  # reported once while no run is active
         self._watch: str | None = None  # see watch()
-        self._model_errors: dict[str, float] = {}  # see publish_model_error()
+        self.board = Board()  # shared with the hosts of the runs (identification, synthesis)
         self.tare()  # the robot zeroes its F/T sensor at start
 
     def tare(self, seconds: float = 0.1) -> None:
@@ -264,10 +265,10 @@ class Runtime:
     def publish_model_error(self, model: str, error: float) -> None:
         """The latest error of the identified model ``model`` (any thread); monitors of kind
         ``model_error_below`` read it from the next tick."""
-        self._model_errors[model] = error
+        self.board.publish_model_error(model, error)
 
     def model_errors(self) -> dict[str, float]:
-        return dict(self._model_errors)
+        return self.board.model_errors()
 
     def _watched(self) -> bool:
         selector = self._watch
@@ -354,7 +355,7 @@ class Runtime:
             active = self._begin(self._pending.popleft(), m)
         if active is None:
             return None
-        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics, self._model_errors)
+        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics, self.board)
         result = active.skill.tick(ctx)
         if result.status is not SkillStatus.RUNNING:
             final = (
@@ -388,7 +389,7 @@ class Runtime:
                 if isinstance(program, ProgramPlan)
                 else MoveToSkill(program, self.frames)
             )
-            skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
+            skill.enter(TickContext(0.0, self.dt, m, self.kinematics, self.board))
         except Exception as exc:  # a run that cannot start fails; the loop goes on
             log.exception("run %s could not start", record.id)
             with self._lock:

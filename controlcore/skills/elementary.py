@@ -28,6 +28,7 @@ from controlcore.itasc.features.velocity import AngularVelocityFeature, LinearVe
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.task import Task
+from controlcore.skills.board import Board, SynthesisRequest
 from controlcore.skills.excitation import StepSchedule
 from controlcore.skills.parameters import LINEAR_AXES, ROTATION_AXES, Axis
 
@@ -68,6 +69,15 @@ class ElementarySkill:
         return self.tolerance is not None and self.error() <= self.tolerance
 
 
+def synthesis_request(path: str, values: Mapping[str, Any]) -> SynthesisRequest:
+    x0 = tuple(float(values[k]) for k in ("x0_position", "x0_velocity", "x0_acceleration",
+                                          "x0_jerk"))  # fmt: skip
+    return SynthesisRequest(
+        path, str(values["model"]), str(values["controller"]), float(values["u_max"]),
+        (x0[0], x0[1], x0[2], x0[3]), float(values["rho"]), float(values["theta_max"]),
+    )  # fmt: skip
+
+
 def force_controller(values: Mapping[str, Any], sign: float) -> Controller:
     """The controller a push skill's ``controller`` parameter selects (proportional if the
     skill has no such parameter), in the skill's pressing direction."""
@@ -81,10 +91,20 @@ def force_controller(values: Mapping[str, Any], sign: float) -> Controller:
 
 
 def build(
-    kind: str, name: str, values: Mapping[str, Any], frames: FrameRegistry, tool: str
+    kind: str,
+    name: str,
+    values: Mapping[str, Any],
+    frames: FrameRegistry,
+    tool: str,
+    board: Board | None = None,
 ) -> ElementarySkill:
-    """The elementary skill ``kind`` with checked parameter ``values`` (see parameters.py)."""
+    """The elementary skill ``kind`` with checked parameter ``values`` (see parameters.py);
+    ``board``: what the run shares with its host (synthesized controllers, requests)."""
     frame_name = values.get("frame", "world")
+    if kind == "synthesize":  # hold still while the host synthesizes a controller
+        if board is not None:
+            board.request(synthesis_request(name, values))
+        kind = "hold_pose"
     if kind == "hold_pose":
         frame = frames.resolve(FrameRegistry.ENTRY, tool)
         pose = PoseFeature(tool, frame)

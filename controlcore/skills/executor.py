@@ -85,7 +85,7 @@ class Node:
         ctx = tick.ctx
         since_entry = frozenset(e for e, t in tick.external if t >= self.entered_at)
         inputs = MonitorInput(ctx.kinematics, ctx.measurement, ctx.dt, ctx.t - self.entered_at,
-                              since_entry, self.errors(), ctx.models)  # fmt: skip
+                              since_entry, self.errors(), ctx.board)  # fmt: skip
         fired = set()
         for m in self.monitors:
             if m.update(inputs):
@@ -118,7 +118,8 @@ class ElementaryNode(Node):
 
     def enter(self, ctx: TickContext) -> None:
         super().enter(ctx)
-        self.skill = build(self.plan.kind, self.plan.path, self.plan.values, self.frames, self.tool)
+        self.skill = build(self.plan.kind, self.plan.path, self.plan.values, self.frames,
+                           self.tool, ctx.board)  # fmt: skip
         self.skill.constraint.enter(ctx.kinematics)
 
     def tick(self, tick: _Tick, priority: Priority) -> set[str]:

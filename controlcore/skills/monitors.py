@@ -25,6 +25,7 @@ from controlcore.itasc.frames import FrameRegistry
 from controlcore.robots.kinematics import RobotKinematics
 from controlcore.sensing.filters import LowPass
 from controlcore.sim.cell import Measurement
+from controlcore.skills.board import Board
 from controlcore.skills.parameters import Axis
 
 FORCE_FILTER_TIME = 0.03  # [s] time constant of the force/torque monitors' low-pass
@@ -62,7 +63,7 @@ class Monitor:
 class MonitorInput:
     """What monitors read in one tick."""
 
-    __slots__ = ("dt", "elapsed", "errors", "external", "kinematics", "measurement", "models")
+    __slots__ = ("board", "dt", "elapsed", "errors", "external", "kinematics", "measurement")
 
     def __init__(
         self,
@@ -72,7 +73,7 @@ class MonitorInput:
         elapsed: float,
         external: frozenset[str],
         errors: Mapping[str, Callable[[], float]],
-        models: Mapping[str, float],
+        board: Board | None,
     ) -> None:
         self.kinematics = kinematics
         self.measurement = measurement
@@ -80,7 +81,7 @@ class MonitorInput:
         self.elapsed = elapsed  # time since the monitored skill was entered [s]
         self.external = external  # external events raised since the skill was entered
         self.errors = errors  # control error of each child skill by name
-        self.models = models  # published identification errors by model name
+        self.board = board  # published model errors and their thresholds
 
 
 def build_monitor(
@@ -134,11 +135,17 @@ def build_monitor(
     if kind == "control_error":
         child, threshold = str(fields["constraint"]), float(fields["threshold"])
         return Monitor(name, event, lambda i: i.errors[child](), lambda v: v <= threshold)
-    if kind == "model_error_below":
-        model, threshold = str(fields["model"]), float(fields["threshold"])
-        return Monitor(
-            name, event, lambda i: i.models.get(model, math.inf), lambda v: v <= threshold
-        )
+    if kind == "model_error_below":  # the threshold may have been lowered since
+        model, initial = str(fields["model"]), float(fields["threshold"])
+        current = [initial]
+
+        def model_error(i: MonitorInput) -> float:
+            if i.board is None:
+                return math.inf
+            current[0] = i.board.threshold(model, initial)
+            return i.board.model_error(model)
+
+        return Monitor(name, event, model_error, lambda v: v <= current[0])
     if kind == "external":
         return Monitor(name, event, lambda i: float(event in i.external), lambda v: v > 0.5)
     if kind == "fault":

@@ -360,6 +360,10 @@ KIND_PARAMETERS: dict[str, dict[str, ParameterType]] = {
     "push_rotational": {"axis": _T.ROTATION_AXIS, "torque": _T.NUMBER, "gain": _T.NUMBER,
                         "max_speed": _T.NUMBER, "frame": _T.FRAME},
     "hold_pose": {"gain": _T.NUMBER},
+    "synthesize": {"model": _T.TEXT, "controller": _T.TEXT, "u_max": _T.NUMBER,
+                   "x0_position": _T.NUMBER, "x0_velocity": _T.NUMBER,
+                   "x0_acceleration": _T.NUMBER, "x0_jerk": _T.NUMBER, "rho": _T.NUMBER,
+                   "theta_max": _T.NUMBER},
     "excite": {"axis": _T.AXIS, "speed": _T.NUMBER, "min_hold": _T.NUMBER,
                "max_hold": _T.NUMBER, "seed": _T.NUMBER, "frame": _T.FRAME},
 }  # fmt: skip

@@ -22,7 +22,7 @@ from controlcore.skills.parameters import ParameterSpec
 
 ElementaryKind = Literal[
     "move", "move_rotational", "move_to", "move_to_rotational", "push", "push_rotational",
-    "hold_pose", "excite",
+    "hold_pose", "excite", "synthesize",
 ]  # fmt: skip
 CompositeKind = Literal["sequence", "concurrency", "state_graph"]
 Kind = ElementaryKind | CompositeKind

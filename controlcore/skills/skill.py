@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import enum
-from collections.abc import Mapping, Sequence
-from types import MappingProxyType
+from collections.abc import Sequence
 from typing import NamedTuple, Protocol
 
 from controlcore.itasc.task import Task
 from controlcore.robots.kinematics import RobotKinematics
 from controlcore.sim.cell import Measurement
+from controlcore.skills.board import Board
 
 
 class SkillStatus(enum.Enum):
@@ -25,7 +25,7 @@ class TickContext(NamedTuple):
     dt: float  # control period [s]
     measurement: Measurement
     kinematics: RobotKinematics
-    models: Mapping[str, float] = MappingProxyType({})  # published model errors, by name
+    board: Board | None = None  # what the run shares with its host (models, controllers)
 
 
 class TickResult(NamedTuple):

@@ -75,3 +75,17 @@ children:
 monitors:
   - {kind: torque_threshold, event: stopped, axis: $stop_axis, frame: $frame, threshold: $stop_torque}
 ends_on: [stopped]
+---
+name: tune_controller
+prototype: synthesize
+description: >
+  Synthesize a position controller from an identified model and wait for it (up to a time
+  limit); ends when the host reports it published, fails when the synthesis failed.
+parameters:
+  time_limit: {type: number, unit: s, visibility: expert, default: 30.0, minimum: 1.0, maximum: 600.0}
+monitors:
+  - {kind: external, event: synthesized}
+  - {kind: external, event: synthesis_failed}
+  - {kind: duration, event: synthesis_timeout, seconds: $time_limit}
+ends_on: [synthesized]
+fails_on: [synthesis_failed, synthesis_timeout]

@@ -85,3 +85,26 @@ parameters:
   seed: {type: number, unit: "-", visibility: expert, default: 0, minimum: 0, maximum: 1000000,
          description: "random generator seed (dimensionless): the same seed, the same steps"}
   frame: {type: frame, visibility: expert, default: world}
+---
+name: synthesize
+kind: synthesize
+description: >
+  Hold still while a position controller is synthesized from an identified model; the result
+  is published under a name that move-to skills can use (controller arf). The host raises
+  'synthesized' when it is ready, 'synthesis_failed' when it is not.
+parameters:
+  model: {type: text, visibility: required, description: "name of the identified model"}
+  controller: {type: text, visibility: required, description: "name to publish the controller under"}
+  u_max: {type: number, unit: m/s, default: 0.2, minimum: 0.001, maximum: 2.0,
+          description: "speed limit the controller may use (it saturates there)"}
+  x0_position: {type: number, unit: m, visibility: expert, default: 0.3, minimum: 0.001, maximum: 5.0,
+                description: "largest position error of a move the certificate covers"}
+  x0_velocity: {type: number, unit: m/s, visibility: expert, default: 0.2, minimum: 0.001, maximum: 10.0}
+  x0_acceleration: {type: number, unit: m/s^2, visibility: expert, default: 10.0, minimum: 0.001, maximum: 1000.0}
+  x0_jerk: {type: number, unit: m/s^3, visibility: expert, default: 100.0, minimum: 0.001, maximum: 100000.0}
+  rho: {type: number, unit: 1/s, visibility: expert, default: 150.0, minimum: 1.0, maximum: 1000.0,
+        description: "closed-loop poles have real parts of at least -rho/2"}
+  theta_max: {type: number, unit: 1/s, visibility: expert, default: 50.0, minimum: 0.0, maximum: 1000.0,
+              description: "largest imaginary part of the closed-loop poles"}
+  gain: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.0, maximum: 50.0,
+         description: "holding the pose meanwhile"}
