@@ -21,7 +21,7 @@ LOWER_BY = 0.75  # the threshold after a successful re-parametrization, relative
 
 
 @dataclass(frozen=True)
-class SynthesisRequest:
+class ControllerRequest:
     """Posted by a ``synthesize`` skill at entry."""
 
     path: str  # the skill's node path
@@ -39,7 +39,7 @@ class Board:
         self._errors: dict[str, float] = {}
         self._thresholds: dict[str, float] = {}
         self._controllers: dict[str, dict[str, Any]] = {}
-        self._requests: deque[SynthesisRequest] = deque(maxlen=100)
+        self._requests: deque[ControllerRequest] = deque(maxlen=100)
 
     # --- identified models -------------------------------------------------------------------
     def publish_model_error(self, model: str, error: float) -> None:
@@ -81,11 +81,11 @@ class Board:
             return sorted(self._controllers)
 
     # --- requests --------------------------------------------------------------------------------
-    def request(self, request: SynthesisRequest) -> None:
+    def request(self, request: ControllerRequest) -> None:
         with self._lock:
             self._requests.append(request)
 
-    def take_requests(self) -> list[SynthesisRequest]:
+    def take_requests(self) -> list[ControllerRequest]:
         """The requests posted since the last call, oldest first."""
         with self._lock:
             out = list(self._requests)

@@ -28,7 +28,7 @@ from controlcore.itasc.features.velocity import AngularVelocityFeature, LinearVe
 from controlcore.itasc.features.wrench import ForceFeature, TorqueFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.task import Task
-from controlcore.skills.board import Board, SynthesisRequest
+from controlcore.skills.board import Board, ControllerRequest
 from controlcore.skills.excitation import StepSchedule
 from controlcore.skills.parameters import LINEAR_AXES, ROTATION_AXES, Axis
 
@@ -69,10 +69,10 @@ class ElementarySkill:
         return self.tolerance is not None and self.error() <= self.tolerance
 
 
-def synthesis_request(path: str, values: Mapping[str, Any]) -> SynthesisRequest:
+def synthesis_request(path: str, values: Mapping[str, Any]) -> ControllerRequest:
     x0 = tuple(float(values[k]) for k in ("x0_position", "x0_velocity", "x0_acceleration",
                                           "x0_jerk"))  # fmt: skip
-    return SynthesisRequest(
+    return ControllerRequest(
         path, str(values["model"]), str(values["controller"]), float(values["u_max"]),
         (x0[0], x0[1], x0[2], x0[3]), float(values["rho"]), float(values["theta_max"]),
     )  # fmt: skip
