@@ -62,7 +62,7 @@ def ensure_environment() -> None:
         return
     say("installing dependencies (pinned by constraints.txt)")
     pip = [BIN / "python", "-m", "pip", "--disable-pip-version-check", "-q"]
-    run(*pip, "install", "-c", "constraints.txt", "-e", ".[dev,bench]")
+    run(*pip, "install", "-c", "constraints.txt", "-e", ".[dev,bench,ray]")
     say("compiling the solver kernels (once; cached for every later start)")
     run(BIN / "python", "-c", "from controlcore.runtime import Runtime; Runtime('ur5')")
     STAMP.write_text(wanted)

@@ -39,3 +39,13 @@ class ProgramError(TaskbenchError):
 
 class RuntimeStateError(TaskbenchError):
     """A command does not fit the runtime's current state (e.g. a run is already active)."""
+
+
+class SweepSpecError(ConfigurationError):
+    """A sweep specification is invalid; ``field`` is the dotted path of the offending field
+    (e.g. ``grid.stiffness.2``)."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{field}: {reason}")

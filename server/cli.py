@@ -104,6 +104,13 @@ def _run(args: argparse.Namespace) -> int:
     return 0 if record.status.value == "succeeded" else 1
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    """Run a sweep file; progress on stderr, the report table on stdout."""
+    from server.sweep_cli import run_sweep_command
+
+    return run_sweep_command(args)
+
+
 def _robots(_: argparse.Namespace) -> int:
     from controlcore.robots.profile import load_profile
 
@@ -138,6 +145,15 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--robot", default="ur5", choices=available_profiles())
     run.add_argument("--json", action="store_true", help="print the run record as JSON")
     run.set_defaults(func=_run)
+    sweep = sub.add_parser("sweep", help="run a program over a grid of robots and plates")
+    sweep.add_argument("spec", help="sweep YAML file (kind: sweep)")
+    sweep.add_argument("--workers", type=int, help="cells at once (default: one per CPU)")
+    sweep.add_argument("--backend", choices=("local", "ray"), default="local")
+    sweep.add_argument("--address", help="Ray cluster address (ray backend; default: local)")
+    sweep.add_argument("--metric", default="settle_time", help="the metric of the table")
+    sweep.add_argument("--json", type=Path, help="write the report and every cell's result")
+    sweep.add_argument("--store", type=Path, help="keep the result as <id>.json in this folder")
+    sweep.set_defaults(func=_sweep)
     robots = sub.add_parser("robots", help="list the robot profiles")
     robots.set_defaults(func=_robots)
     return parser

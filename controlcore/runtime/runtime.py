@@ -36,7 +36,7 @@ from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, cell_frames
 from controlcore.skills.document import ProgramDocument
-from controlcore.skills.executor import ProgramExecutor
+from controlcore.skills.executor import ForceReading, ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
 from controlcore.skills.plan import ProgramPlan, plan_program
 from controlcore.skills.program import MoveToProgram, check_program
@@ -193,6 +193,13 @@ class Runtime:
         if active is None or not isinstance(active.skill, ProgramExecutor):
             return []
         return active.skill.bands()
+
+    def active_forces(self) -> list[ForceReading]:
+        """Force readings of the active program's push skills at the last tick (any thread)."""
+        active = self._active
+        if active is None or not isinstance(active.skill, ProgramExecutor):
+            return []
+        return active.skill.force_readings()
 
     def active_monitors(self) -> list[tuple[str, str, float]]:
         """(path, event, current value) of the active program's monitors (any thread)."""

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -35,6 +36,17 @@ class Event:
     t: float  # run time [s]
     path: str  # the node whose monitor fired (or that completed)
     event: str
+
+
+class ForceReading(NamedTuple):
+    """One tick of an active push skill, as its force constraint saw it."""
+
+    path: str
+    entered_at: float  # run time the skill was entered [s]
+    t: float  # run time of the reading [s]
+    force: float  # measured contact force along the pressing direction [N], pressing positive
+    target: float  # the skill's force [N]
+    band: float  # the skill's steady tolerance D [N]
 
 
 class _Tick:
@@ -261,6 +273,15 @@ def make_node(plan: NodePlan, frames: FrameRegistry, tool: str) -> Node:
     return ElementaryNode(plan, frames, tool)
 
 
+def _force_reading(node: ElementaryNode, t: float) -> ForceReading:
+    """The reading of an entered push skill (its values are checked: ``axis`` is an Axis)."""
+    values = node.plan.values
+    sign = values["axis"][1]
+    measured = node.skill.constraint.measured if node.skill is not None else np.zeros(1)
+    return ForceReading(node.plan.path, node.entered_at, t, sign * float(measured[0]),
+                        float(values["force"]), float(values.get("band", 0.0)))  # fmt: skip
+
+
 def _ranks(paths: set[Priority]) -> dict[Priority, int]:
     """Solver level of every priority path: paths padded with zeros to one length and ranked,
     so a child at priority 0 of a priority-0 composite shares the level of its priority-0
@@ -284,6 +305,7 @@ class ProgramExecutor:
         self.orientation_error = math.nan
         self._monitor_snapshot: list[tuple[str, str, float]] = []
         self._band_snapshot: list[tuple[str, dict[str, float | int]]] = []
+        self._force_snapshot: list[ForceReading] = []
         self.force_events: list[dict[str, float | str]] = []  # PPC safeguard activations
         self._seen: dict[str, int] = {}  # activations already copied, per constraint
         self._target_snapshot: pin.SE3 | None = None
@@ -306,7 +328,7 @@ class ProgramExecutor:
         tick = _Tick(ctx, tuple(self._external))
         self.root.tick(tick, ())
         self.events.extend(tick.events)
-        self._publish()
+        self._publish(ctx.t)
         if self.root.failed:
             return TickResult(SkillStatus.FAILED, (), self.root.failed)
         if self.root.done:
@@ -317,19 +339,23 @@ class ProgramExecutor:
         levels = group_by_priority([(ranks[p], task) for p, task in tick.tasks])
         return TickResult(SkillStatus.RUNNING, levels)
 
-    def _publish(self) -> None:
+    def _publish(self, t: float) -> None:
         """Snapshots for readers on other threads (replaced whole, never mutated)."""
         active = self.root.active()
         self._monitor_snapshot = [(m.name, m.event, m.value) for n in active for m in n.monitors]
         bands = []
+        forces = []
         for node in active:
             if isinstance(node, ElementaryNode) and node.skill is not None:
+                if node.plan.kind == "push":
+                    forces.append(_force_reading(node, t))
                 controller = node.skill.constraint.controller
                 inner = getattr(controller, "inner", controller)
                 if isinstance(inner, PPCController):
                     bands.append((node.plan.path, inner.summary()))
                     self._collect(node.plan.path, inner)
         self._band_snapshot = bands
+        self._force_snapshot = forces
         target = None
         for node in active:
             if isinstance(node, ElementaryNode) and node.skill and node.plan.kind == "move_to":
@@ -361,6 +387,10 @@ class ProgramExecutor:
     def bands(self) -> list[tuple[str, dict[str, float | int]]]:
         """(path, band state) of every active PPC force constraint (any thread)."""
         return self._band_snapshot
+
+    def force_readings(self) -> list[ForceReading]:
+        """The active push skills' forces at the last tick (any thread)."""
+        return self._force_snapshot
 
     def monitor_values(self) -> list[tuple[str, str, float]]:
         """(path, event, value) of every active monitor at the last tick (any thread)."""
