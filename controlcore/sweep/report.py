@@ -4,9 +4,11 @@
 
 A table cell is the mean over its repetitions that succeeded. It is highlighted when a
 repetition failed or was cancelled, when it has no value (a push that did not settle) or when
-it is an outlier: more than ``outlier_std`` standard deviations from the mean of the other
-cells of its row (leaving the cell out, so one bad plate among five can stand out at all;
-differences under ``OUTLIER_FLOOR`` of that mean never count). Standard deviations are of the
+it is an outlier: more than ``outlier_std`` standard deviations from the median of its row,
+the deviation estimated robustly (1.4826 times the median absolute deviation) so that one bad
+plate among five cannot hide itself by inflating the spread (with the plain mean and standard
+deviation of five values no value can lie more than 2 deviations out); differences under
+``OUTLIER_FLOOR`` of the median never count. The mean and std columns and rows are of the
 population (ddof 0).
 """
 
@@ -23,7 +25,8 @@ from controlcore.errors import UnknownNameError
 from controlcore.sweep.cell import CellResult, CellStatus
 from controlcore.sweep.runner import SweepResult
 
-OUTLIER_FLOOR = 0.05  # relative to the row mean
+OUTLIER_FLOOR = 0.05  # relative to the row median
+MAD_TO_STD = 1.4826  # standard deviation of a normal distribution per median absolute deviation
 
 
 @dataclass(frozen=True)
@@ -171,15 +174,18 @@ def _cell(reps: list[CellResult], m: Metric) -> ReportCell:
 
 
 def _mark_outliers(row: list[ReportCell], k: float) -> list[ReportCell]:
-    out = []
-    for i, cell in enumerate(row):
-        others = [c.value for j, c in enumerate(row) if j != i and c.value is not None]
-        if cell.flag is Flag.NONE and cell.value is not None and len(others) >= 2:
-            mean, std = statistics.fmean(others), statistics.pstdev(others)
-            if abs(cell.value - mean) > max(k * std, OUTLIER_FLOOR * abs(mean)):
-                cell = dataclasses.replace(cell, flag=Flag.OUTLIER)
-        out.append(cell)
-    return out
+    values = [c.value for c in row if c.value is not None]
+    if len(values) < 3:
+        return row
+    median = statistics.median(values)
+    sigma = MAD_TO_STD * statistics.median([abs(v - median) for v in values])
+    limit = max(k * sigma, OUTLIER_FLOOR * abs(median))
+    return [
+        dataclasses.replace(c, flag=Flag.OUTLIER)
+        if c.flag is Flag.NONE and c.value is not None and abs(c.value - median) > limit
+        else c
+        for c in row
+    ]
 
 
 def _describe(c: CellResult) -> str:
