@@ -18,12 +18,11 @@ import statistics
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from controlcore.robots import RobotProfile, available_profiles, load_profile
 from controlcore.runtime import RunStatus, Runtime
 from controlcore.sim.scene import CellSpec, PlateSpec
 from controlcore.skills.document import ProgramDocument
+from controlcore.sweep.metrics import BandTracker
 
 STIFFNESSES = (260.0, 10800.0, 18200.0, 25584.0, 54600.0)  # [N/m] the dissertation's plates
 TARGET = 45.0  # [N]
@@ -73,22 +72,16 @@ def measure(robot: str | RobotProfile, stiffness: float, controller: str,
     after = rows["t"] >= contact
     t = rows["t"][after] - contact
     force = rows["plate_deflection"][after] * stiffness
-    error = force - TARGET
-    outside = np.abs(error) > BAND
-    settled_at = (
-        None if outside[-1] else (float(t[np.flatnonzero(outside)[-1]]) if outside.any() else 0.0)
-    )
-    inside_once = np.flatnonzero(~outside)
-    band_violations = 0
-    if inside_once.size:
-        later = outside[inside_once[0] :]
-        band_violations = int(np.count_nonzero(later[1:] & ~later[:-1]))  # re-exits of the band
+    band = BandTracker(TARGET, BAND)
+    for ti, fi in zip(t.tolist(), force.tolist(), strict=True):
+        band.update(ti, fi)
+    m = band.metrics()
     return {
         **out,
-        "settle_s": settled_at,
-        "overshoot_n": float(max(0.0, force.max() - TARGET)),
+        "settle_s": m.settle_time,
+        "overshoot_n": m.overshoot,
         "contact_lost": bool((force[t > 0.05] <= 0.0).any()),
-        "band_violations": band_violations,
+        "band_violations": m.violations,  # re-exits of the band
     }
 
 
