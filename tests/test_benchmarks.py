@@ -56,3 +56,18 @@ def test_force_transfer_reports_every_cell_in_its_format(tmp_path: Path) -> None
     assert all(r["overshoot_n"] <= 3.0 for r in ppc)  # never more than D above the target
     summary = result["summary"]
     assert isinstance(summary, dict) and set(summary) == {"ppc", "impedance"}
+
+
+def test_sweep_speed_reports_each_worker_count_with_the_same_metrics(tmp_path: Path) -> None:
+    spec = tmp_path / "tiny.yaml"
+    spec.write_text(
+        "kind: sweep\nname: tiny\nprogram: {name: press_on_plate, overrides: "
+        "{press_and_hold: {seconds: 0.2}}}\ngrid: {robots: [ur5], stiffness: [10800, 54600]}\n"
+    )
+    result = run("sweep_speed.py", "--spec", str(spec), "--workers", "1", "2", tmp=tmp_path)
+    runs = result["runs"]
+    assert isinstance(runs, list) and [(r["backend"], r["workers"]) for r in runs] == [
+        ("local", 1), ("local", 2)
+    ]  # fmt: skip
+    assert all(r["same_metrics"] and r["failed"] == 0 for r in runs)
+    assert all(r["sim_per_wall"]["ur5"] > 0.0 for r in runs)

@@ -1,9 +1,10 @@
 """The sweep driver: the grid's cells through a backend, with progress and cancellation.
 
-One code path for every backend: at most ``backend.workers`` cells are in flight, the rest
-wait here, so a cancellation leaves only the running cells to finish (their results are
-kept) and marks every other cell cancelled. Results are ordered by cell index and do not
-depend on the backend, the number of workers or the order cells finish in.
+One code path for every backend: at most ``backend.workers`` cells are in flight (the
+costliest first), the rest wait here, so a cancellation leaves only the running cells to
+finish (their results are kept) and marks every other cell cancelled. Results are ordered by
+cell index and do not depend on the backend, the number of workers or the order cells
+finish in.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from controlcore.robots.profile import load_profile
 from controlcore.sweep.backends import Backend, Handle, LocalBackend
 from controlcore.sweep.cell import CellKey, CellParams, CellResult, CellStatus
 from controlcore.sweep.spec import SweepSpec
@@ -106,7 +108,7 @@ def run_sweep(
     own = backend is None
     runner: Backend = LocalBackend(workers) if backend is None else backend
     cells = plan_cells(spec)
-    waiting = deque(cells)
+    waiting = deque(_costliest_first(cells))
     running: dict[Handle, CellParams] = {}
     results: dict[int, CellResult] = {}
     stop = should_stop or (lambda: False)
@@ -146,6 +148,13 @@ def run_sweep(
         workers=runner.workers,
         wall_time=time.perf_counter() - started,
     )
+
+
+def _costliest_first(cells: list[CellParams]) -> list[CellParams]:
+    """Cells by control rate, highest first (ticks per simulated second, the cost of a cell),
+    so the slowest cells do not start last and leave the other workers idle at the end."""
+    rates = {r: load_profile(r).control_rate_hz for r in {c.key.robot for c in cells}}
+    return sorted(cells, key=lambda c: -rates[c.key.robot])  # stable: grid order otherwise
 
 
 def _result(backend: Backend, handle: Handle, params: CellParams) -> CellResult:
