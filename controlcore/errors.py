@@ -39,3 +39,30 @@ class ProgramError(TaskbenchError):
 
 class RuntimeStateError(TaskbenchError):
     """A command does not fit the runtime's current state (e.g. a run is already active)."""
+
+
+class SynthesisError(TaskbenchError):
+    """A controller synthesis could not produce a certified controller."""
+
+
+class SynthesisInputError(SynthesisError, ValueError):
+    """A synthesis input (model, bound, box, region, rate) is invalid."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field = field
+        self.reason = reason
+        super().__init__(f"{field}: {reason}")
+
+
+class SynthesisInfeasibleError(SynthesisError):
+    """The LMIs have no solution; ``culprits`` are the constraint families whose removal alone
+    makes them feasible (relax the matching input), ``hint`` says which inputs those are."""
+
+    def __init__(self, message: str, culprits: tuple[str, ...], hint: str) -> None:
+        self.culprits = culprits
+        self.hint = hint
+        super().__init__(f"{message}; {hint}")
+
+
+class SynthesisCancelledError(SynthesisError):
+    """The synthesis was cancelled or ran out of its time limit before a result."""
