@@ -27,7 +27,7 @@ Matrix = NDArray[np.float64]
 
 DEFAULT_SOLVERS = ("CLARABEL", "SCS")
 # per-solver options: SCS is bounded so that a fallback cannot dominate the synthesis time
-SOLVER_OPTIONS: dict[str, dict[str, float]] = {"SCS": {"max_iters": 2000, "time_limit_secs": 1.0}}
+SOLVER_OPTIONS: dict[str, dict[str, float]] = {"SCS": {"max_iters": 1000, "time_limit_secs": 0.4}}
 
 
 @dataclass(frozen=True)
@@ -90,7 +90,7 @@ def solve_at(
 def bisect_decay(
     problem: ArfProblem,
     *,
-    tolerance: float = 0.05,
+    tolerance: float = 0.1,
     solvers: Sequence[str] = DEFAULT_SOLVERS,
     min_delta: float = 1e-3,
     time_limit: float | None = None,

@@ -60,7 +60,7 @@ def synthesize(
     theta_max: float,
     control_rate_hz: float,
     *,
-    tolerance: float = 0.05,
+    tolerance: float = 0.1,
     solvers: Sequence[str] = DEFAULT_SOLVERS,
     margin: float = 1e-6,
     min_delta: float = 1e-3,
