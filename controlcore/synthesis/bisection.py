@@ -49,8 +49,9 @@ class BisectionOutcome:
     stop_reason: str  # "converged", "region bound", "time limit", "no feasible delta"
 
 
-def satisfied(problem: cp.Problem, tol: float = 1e-9) -> bool:
-    """Every constraint of the solved ``problem`` holds at its point to ``tol`` (relative)."""
+def satisfied(problem: cp.Problem, tol: float = 1e-7) -> bool:
+    """Every constraint of the solved ``problem`` holds at its point to ``tol`` (relative to
+    the largest entry; a tenth of the default strictness margin, so strict LMIs stay strict)."""
     for con in problem.constraints:
         value = con.args[0].value if isinstance(con, cp.constraints.PSD) else None
         if value is not None:
@@ -82,7 +83,7 @@ def solve_at(
             return True, name, status
         if status == cp.INFEASIBLE:
             return False, name, status
-        if status == cp.OPTIMAL_INACCURATE and satisfied(problem.problem):
+        if status == cp.OPTIMAL_INACCURATE and satisfied(problem.problem, 0.1 * problem.margin):
             return True, name, f"{status} (verified)"
     return False, None, status
 

@@ -66,6 +66,7 @@ class ArfProblem:
     variables: ArfVariables
     families: dict[str, list[cp.Constraint]]
     problem: cp.Problem
+    margin: float  # of the strict LMIs
 
     def without(self, dropped: set[str]) -> cp.Problem:
         """A copy of the problem without the constraint families ``dropped`` (keys of
@@ -138,4 +139,4 @@ def build_arf_problem(
         families["f"].append(x0 @ v.Y @ x0 <= 1.0)
     constraints = [con for cons in families.values() for con in cons]
     problem = cp.Problem(cp.Minimize(0), constraints)
-    return ArfProblem(plant, region, delta, v, families, problem)
+    return ArfProblem(plant, region, delta, v, families, problem, margin)

@@ -40,7 +40,7 @@ def diagnose(problem: ArfProblem, delta: float, solvers: Sequence[str]) -> Synth
     hints: list[str] = []
     for group, hint in _RELAX:
         sub = ArfProblem(problem.plant, problem.region, problem.delta, problem.variables,
-                         problem.families, problem.without(set(group)))  # fmt: skip
+                         problem.families, problem.without(set(group)), problem.margin)  # fmt: skip
         if solve_at(sub, delta, solvers)[0]:
             culprits += group
             hints.append(f"{' and '.join(FAMILIES[g] for g in group)}: {hint}")
