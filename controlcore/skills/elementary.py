@@ -14,12 +14,15 @@ from typing import Any
 
 import numpy as np
 
+from controlcore.controllers.arf import ArfController
 from controlcore.controllers.base import Controller
 from controlcore.controllers.feedforward import FeedforwardController
 from controlcore.controllers.impedance import ImpedanceController
+from controlcore.controllers.line import StraightLineController
 from controlcore.controllers.ppc import PPCController, PPCParameters
 from controlcore.controllers.proportional import ProportionalController
 from controlcore.controllers.signed import PressingDirection
+from controlcore.controllers.trapezoid import TrapezoidController
 from controlcore.itasc.constraint import Constraint
 from controlcore.itasc.features.base import Feature
 from controlcore.itasc.features.orientation import OrientationFeature, rpy_matrix
@@ -78,6 +81,29 @@ def synthesis_request(path: str, values: Mapping[str, Any]) -> ControllerRequest
     )  # fmt: skip
 
 
+def position_controller(
+    values: Mapping[str, Any], board: Board | None, period: float | None
+) -> Controller:
+    """The controller a move-to's ``controller`` parameter selects: ``proportional`` (gain),
+    ``trapezoid`` (the native baseline: max_speed, acceleration) or ``arf`` (the synthesized
+    controller published under the name in ``arf``; until there is one, proportional), the
+    last two along the straight line to the target."""
+    kind = values.get("controller", "proportional")
+    gain = values["gain"]
+    if kind == "trapezoid":
+        along: Controller = TrapezoidController(
+            values["max_speed"], values.get("acceleration", 1.0)
+        )
+        return StraightLineController(along, gain)
+    if kind == "arf":
+        parameters = board.controller(values.get("arf", "")) if board is not None else None
+        if parameters is not None:
+            u_max = min(values["max_speed"], float(parameters["u_max"]))
+            arf = ArfController(parameters, control_period=period, u_max=u_max)
+            return StraightLineController(arf, gain)
+    return ProportionalController(gain)
+
+
 def force_controller(values: Mapping[str, Any], sign: float) -> Controller:
     """The controller a push skill's ``controller`` parameter selects (proportional if the
     skill has no such parameter), in the skill's pressing direction."""
@@ -97,9 +123,11 @@ def build(
     frames: FrameRegistry,
     tool: str,
     board: Board | None = None,
+    period: float | None = None,
 ) -> ElementarySkill:
     """The elementary skill ``kind`` with checked parameter ``values`` (see parameters.py);
-    ``board``: what the run shares with its host (synthesized controllers, requests)."""
+    ``board``: what the run shares with its host (synthesized controllers, requests);
+    ``period``: the control period [s] (controllers that are discretized need it)."""
     frame_name = values.get("frame", "world")
     if kind == "synthesize":  # hold still while the host synthesizes a controller
         if board is not None:
@@ -136,7 +164,8 @@ def build(
     if kind == "move_to":  # the position, keeping the orientation held at entry
         feature = PoseFeature(tool, frame, hold_entry_orientation=True)
         reference = np.concatenate([np.asarray(values["position"]), np.zeros(3)])
-        constraint = Constraint(name, feature, ProportionalController(values["gain"]), reference)
+        controller = position_controller(values, board, period)
+        constraint = Constraint(name, feature, controller, reference)
         return ElementarySkill(constraint, values["max_speed"], values["tolerance"], slice(0, 3))
     if kind == "move_to_rotational":
         feature = OrientationFeature(tool, frame, rpy_matrix(*values["rpy"]))

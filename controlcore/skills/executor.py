@@ -131,7 +131,7 @@ class ElementaryNode(Node):
     def enter(self, ctx: TickContext) -> None:
         super().enter(ctx)
         self.skill = build(self.plan.kind, self.plan.path, self.plan.values, self.frames,
-                           self.tool, ctx.board)  # fmt: skip
+                           self.tool, ctx.board, ctx.dt)  # fmt: skip
         self.skill.constraint.enter(ctx.kinematics)
 
     def tick(self, tick: _Tick, priority: Priority) -> set[str]:

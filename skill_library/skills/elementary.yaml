@@ -25,6 +25,17 @@ parameters:
   max_speed: {type: number, unit: m/s, default: 0.25, minimum: 0.0, maximum: 2.0}
   gain: {type: number, unit: 1/s, visibility: expert, default: 3.0, minimum: 0.0, maximum: 50.0}
   tolerance: {type: number, unit: m, visibility: expert, default: 0.001, minimum: 0.0, maximum: 0.1}
+  controller:
+    type: text
+    visibility: expert
+    default: proportional
+    choices: [proportional, trapezoid, arf]
+    description: "position controller: proportional (gain), trapezoid (the robot's native
+      profile: max_speed, acceleration) or arf (the synthesized controller named in arf)"
+  arf: {type: text, visibility: expert, default: position,
+        description: "name of the synthesized controller (proportional until there is one)"}
+  acceleration: {type: number, unit: m/s^2, visibility: expert, default: 1.0, minimum: 0.01,
+                 maximum: 20.0, description: "trapezoid: acceleration and deceleration"}
 ---
 name: move_to_rotational
 kind: move_to_rotational
@@ -104,7 +115,8 @@ parameters:
   x0_jerk: {type: number, unit: m/s^3, visibility: expert, default: 100.0, minimum: 0.001, maximum: 100000.0}
   rho: {type: number, unit: 1/s, visibility: expert, default: 150.0, minimum: 1.0, maximum: 1000.0,
         description: "closed-loop poles have real parts of at least -rho/2"}
-  theta_max: {type: number, unit: 1/s, visibility: expert, default: 50.0, minimum: 0.0, maximum: 1000.0,
-              description: "largest imaginary part of the closed-loop poles"}
+  theta_max: {type: number, unit: 1/s, visibility: expert, default: 300.0, minimum: 0.0, maximum: 2000.0,
+              description: "pole cone: |Im| <= |Re| theta_max / rho; it must hold the servo's own
+                mode (about 60 degrees off the real axis on the profiles here: theta_max >= 2 rho)"}
   gain: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.0, maximum: 50.0,
          description: "holding the pose meanwhile"}
