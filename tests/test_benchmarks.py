@@ -83,3 +83,16 @@ def test_sweep_speed_reports_each_worker_count_with_the_same_metrics(tmp_path: P
     ]  # fmt: skip
     assert all(r["same_metrics"] and r["failed"] == 0 for r in runs)
     assert all(r["sim_per_wall"]["ur5"] > 0.0 for r in runs)
+
+
+def test_arf_step_reports_the_arf_the_trapezoid_and_the_bound(tmp_path: Path) -> None:
+    result = run("arf_step.py", "--robots", "ur5", tmp=tmp_path)
+    assert isinstance(result["synthesis_s_median"], float)
+    rows = result["rows"]
+    assert isinstance(rows, list)
+    [row] = rows
+    assert set(row) == {"robot", "arf_settle_s", "trapezoid_settle_s", "bound_s",
+                        "arf_overshoot_pct"}  # fmt: skip
+    assert row["bound_s"] > 0.3 / 0.2  # distance over speed, plus the lag
+    assert 0.0 < row["arf_settle_s"] < 2.0 * row["bound_s"]  # the step settled
+    assert row["arf_overshoot_pct"] >= 0.0

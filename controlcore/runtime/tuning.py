@@ -102,8 +102,8 @@ class TuningHost:
             board.publish_controller(tuning.request.controller, result.to_dict())
             tuning.threshold = board.lower_threshold(tuning.request.model)
             tuning.controller_id = status.controller_id
-            tuning.result = {"delta": result.delta, "steps": len(status.progress),
-                             "poles": [[p.real, p.imag] for p in result.closed_loop_poles]}  # fmt: skip
+            poles = [[p.real, p.imag] for p in result.closed_loop_poles]
+            tuning.result = {"delta": result.delta, "steps": len(status.progress), "poles": poles}
             self.runtime.signal("synthesized")
         elif status.done:
             self._fail(tuning, status.error or status.state)
