@@ -56,3 +56,13 @@ def test_force_transfer_reports_every_cell_in_its_format(tmp_path: Path) -> None
     assert all(r["overshoot_n"] <= 3.0 for r in ppc)  # never more than D above the target
     summary = result["summary"]
     assert isinstance(summary, dict) and set(summary) == {"ppc", "impedance"}
+
+
+def test_synthesis_speed_reports_the_reference_case(tmp_path: Path) -> None:
+    result = run("synthesis_speed.py", "--runs", "1", "--cases", "reference", tmp=tmp_path)
+    rows = result["rows"]
+    assert isinstance(rows, list) and [r["case"] for r in rows] == ["reference"]
+    row = rows[0]
+    assert row["steps"] >= 3 and row["delta"] > 0.0
+    assert row["arf_ratio"] >= 1.0  # nothing beats the time-optimal bound
+    assert row["arf_overshoot"] <= 0.01
