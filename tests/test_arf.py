@@ -67,6 +67,9 @@ def test_other_rate_rediscretizes_and_dict_input_works(result: SynthesisResult) 
     assert fast.period == 1e-3 and not np.allclose(fast.matrices.Phi, result.discrete.Phi)
     with pytest.raises(ValueError, match="control_period"):
         ArfController(result, control_period=0.0)
+    fast.update(np.array([0.0]), np.array([0.1]), 1 / 125)  # the runtime's dt wins
+    assert fast.period == pytest.approx(1 / 125)
+    assert np.allclose(fast.matrices.Phi, result.discrete.Phi, atol=1e-12)
 
 
 def test_output_is_saturated_and_points_to_the_target(result: SynthesisResult) -> None:

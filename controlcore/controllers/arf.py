@@ -9,7 +9,9 @@ measurement = -e and reference = 0). The certificate of the synthesis holds for 
 start at rest with z = 0, so the controller works relative to the position at the first update
 after ``reset()`` (``y - y0``, ``r - y0``): a target equal to the start position commands
 nothing. If the control period differs from the design period, the continuous controller is
-discretized again at the actual period on construction.
+discretized again at the actual period: on construction (``control_period``) and whenever an
+update's ``dt`` differs from the current period by more than 1 % (the state z keeps its
+meaning, only the transition matrices change).
 """
 
 from __future__ import annotations
@@ -45,6 +47,7 @@ class ArfController:
         if not (math.isfinite(self.u_max) and self.u_max > 0.0):
             raise ValueError(f"u_max must be a positive speed [m/s], got {u_max}")
         same = math.isclose(period, res.discrete.period, rel_tol=1e-9)
+        self.continuous = res.continuous
         self.matrices: DiscreteArf = res.discrete if same else res.continuous.discretize(period)
         self.z = np.zeros(self.matrices.Phi.shape[0])
         self.origin: float | None = None
@@ -59,8 +62,10 @@ class ArfController:
         self.origin = None
 
     def update(self, measurement: Vector, reference: Vector, dt: float) -> Vector:
-        """measurement: position y (1,) [m]; reference: target r (1,) [m]; returns the velocity
-        command (1,) [m/s]. ``dt`` is not used: the controller runs at its period."""
+        """measurement: position y (1,) [m]; reference: target r (1,) [m]; dt: control period
+        [s]; returns the velocity command (1,) [m/s]."""
+        if math.isfinite(dt) and dt > 0.0 and abs(dt - self.period) > 0.01 * self.period:
+            self.matrices = self.continuous.discretize(dt)
         y_abs = float(np.asarray(measurement, dtype=float).reshape(-1)[0])
         if self.origin is None:
             self.origin = y_abs

@@ -73,15 +73,18 @@ def simulate_saturated(
     plant: PositionPlant, k: ContinuousArf, xi0: Matrix, P: Matrix, t_end: float, h: float
 ) -> tuple[float, float, float]:
     """RK4 of the loop with ``u = clip(u_c, -1, 1)`` (r = 0) from the columns of ``xi0``
-    (2n, m); stops early once every trajectory is deep inside the ellipsoid. Returns (max
+    (2n, m); stops early once every trajectory is below level 1e-5. Returns (max
     level, final level, simulated time)."""
     n = plant.order
     A, B, C = plant.A, plant.B, plant.C
+    # xi' = a_lin xi + b_sat clip(gain xi)
+    a_lin = np.block([[A, np.zeros((n, n))], [k.B_K @ C, k.A_K]])
+    b_sat = np.vstack([B, k.E_K])
+    gain = np.hstack([k.D_K @ C, k.C_K])
 
     def f(xi: Matrix) -> Matrix:
-        x, z = xi[:n], xi[n:]
-        u = np.clip(k.C_K @ z + k.D_K @ (C @ x), -1.0, 1.0)
-        return np.vstack([A @ x + B @ u, k.A_K @ z + k.B_K @ (C @ x) + k.E_K @ u])
+        out: Matrix = a_lin @ xi + b_sat @ np.clip(gain @ xi, -1.0, 1.0)
+        return out
 
     def level(xi: Matrix) -> float:
         return float(np.max(np.einsum("ij,ik,kj->j", xi, P, xi)))
@@ -96,7 +99,7 @@ def simulate_saturated(
         t += h
         now = level(xi)
         top = max(top, now)
-        if now < 1e-6:
+        if now < 1e-5:
             break
     return top, level(xi), t
 

@@ -27,7 +27,7 @@ Matrix = NDArray[np.float64]
 
 DEFAULT_SOLVERS = ("CLARABEL", "SCS")
 # per-solver options: SCS is bounded so that a fallback cannot dominate the synthesis time
-SOLVER_OPTIONS: dict[str, dict[str, float]] = {"SCS": {"max_iters": 1000, "time_limit_secs": 0.4}}
+SOLVER_OPTIONS: dict[str, dict[str, float]] = {"SCS": {"max_iters": 1000, "time_limit_secs": 0.25}}
 
 
 @dataclass(frozen=True)
@@ -71,19 +71,20 @@ def solve_at(
     problem.delta.value = delta
     status = "not solved"
     for name in solvers:
+        prob = problem.for_solver(name)
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")  # reduced accuracy is handled by status below
-                problem.problem.solve(solver=name, **SOLVER_OPTIONS.get(name, {}))
+                prob.solve(solver=name, **SOLVER_OPTIONS.get(name, {}))
         except cp.SolverError as exc:
             status = f"{name} failed: {exc}"
             continue
-        status = str(problem.problem.status)
+        status = str(prob.status)
         if status == cp.OPTIMAL:
             return True, name, status
         if status == cp.INFEASIBLE:
             return False, name, status
-        if status == cp.OPTIMAL_INACCURATE and satisfied(problem.problem, 0.1 * problem.margin):
+        if status == cp.OPTIMAL_INACCURATE and satisfied(prob, 0.1 * problem.margin):
             return True, name, f"{status} (verified)"
     return False, None, status
 

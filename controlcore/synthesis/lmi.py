@@ -12,7 +12,7 @@ Strict inequalities hold with the margin ``margin`` (times the identity).
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cvxpy as cp
 import numpy as np
@@ -67,6 +67,17 @@ class ArfProblem:
     families: dict[str, list[cp.Constraint]]
     problem: cp.Problem
     margin: float  # of the strict LMIs
+    # one copy of the problem per solver: cvxpy caches only the last solver's compilation, so
+    # alternating solvers on one Problem would recompile at every step
+    copies: dict[str, cp.Problem] = field(default_factory=dict)
+
+    def for_solver(self, solver: str) -> cp.Problem:
+        """The problem to hand to ``solver`` (the first solver gets ``problem`` itself)."""
+        if not self.copies:
+            self.copies[solver] = self.problem
+        if solver not in self.copies:
+            self.copies[solver] = cp.Problem(self.problem.objective, self.problem.constraints)
+        return self.copies[solver]
 
     def without(self, dropped: set[str]) -> cp.Problem:
         """A copy of the problem without the constraint families ``dropped`` (keys of
