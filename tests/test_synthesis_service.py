@@ -46,7 +46,9 @@ def test_job_runs_in_another_process_reports_progress_and_stores_the_result(
         service.store.load("missing")
 
 
-def test_cancel_and_time_limit(service: SynthesisService) -> None:
+def test_cancel_ends_the_worker_and_the_time_limit_stops_the_bisection(
+    service: SynthesisService,
+) -> None:
     first = service.submit(request())
     queued = service.submit(request())
     assert service.cancel(queued).state == "cancelled"  # never started
@@ -56,6 +58,9 @@ def test_cancel_and_time_limit(service: SynthesisService) -> None:
     service.cancel(first)
     status = service.wait(first, timeout=60.0)
     assert status.state == "cancelled" and status.controller_id is None
+    assert status.pid is not None
+    with pytest.raises(ProcessLookupError):  # the worker is gone, not left running
+        os.kill(status.pid, 0)
     limited = service.submit(request(time_limit=0.0), controller_id="limited")
     status = service.wait(limited, timeout=120.0)
     assert status.state == "succeeded" and len(status.progress) == 1

@@ -161,9 +161,8 @@ class SynthesisService:
         self._watcher.join(timeout=5.0)
         with self._lock:
             for job in self._jobs.values():
-                if job.status.state == "running" and job.process is not None:
-                    job.process.terminate()
-                    job.process.join(timeout=5.0)
+                if job.status.state == "running":
+                    self._terminate(job)
                     self._finish(job, "cancelled", "service closed")
                 elif job.status.state == "queued":
                     self._finish(job, "cancelled", "service closed")
@@ -205,6 +204,12 @@ class SynthesisService:
         job.started = time.monotonic()
         job.status = replace(job.status, state="running", pid=job.process.pid)
 
+    @staticmethod
+    def _terminate(job: _Job) -> None:
+        if job.process is not None:
+            job.process.terminate()
+            job.process.join(timeout=5.0)
+
     def _service(self, job: _Job) -> None:
         if job.process is None:  # not started yet
             return
@@ -228,10 +233,10 @@ class SynthesisService:
         now = time.monotonic()
         limit = job.request.time_limit
         if job.cancel_requested is not None and now - job.cancel_requested > self.grace:
-            job.process.terminate()
+            self._terminate(job)
             self._finish(job, "cancelled", "cancelled (worker terminated)")
         elif limit is not None and now - job.started > limit + self.grace:
-            job.process.terminate()
+            self._terminate(job)
             self._finish(job, "failed", f"time limit of {limit} s exceeded (worker terminated)")
         elif not job.process.is_alive() and job.messages.empty():
             self._finish(job, "failed", f"worker exited with code {job.process.exitcode}")
