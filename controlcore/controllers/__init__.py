@@ -3,5 +3,6 @@
 from controlcore.controllers.base import Controller
 from controlcore.controllers.feedforward import FeedforwardController
 from controlcore.controllers.proportional import ProportionalController
+from controlcore.controllers.trapezoid import TrapezoidController
 
-__all__ = ["Controller", "FeedforwardController", "ProportionalController"]
+__all__ = ["Controller", "FeedforwardController", "ProportionalController", "TrapezoidController"]
