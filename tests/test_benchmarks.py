@@ -96,3 +96,13 @@ def test_arf_step_reports_the_arf_the_trapezoid_and_the_bound(tmp_path: Path) ->
     assert row["bound_s"] > 0.3 / 0.2  # distance over speed, plus the lag
     assert 0.0 < row["arf_settle_s"] < 2.0 * row["bound_s"]  # the step settled
     assert row["arf_overshoot_pct"] >= 0.0
+
+
+def test_synthesis_speed_reports_the_reference_case(tmp_path: Path) -> None:
+    result = run("synthesis_speed.py", "--runs", "1", "--cases", "reference", tmp=tmp_path)
+    rows = result["rows"]
+    assert isinstance(rows, list) and [r["case"] for r in rows] == ["reference"]
+    row = rows[0]
+    assert row["steps"] >= 3 and row["delta"] > 0.0
+    assert row["arf_ratio"] >= 1.0  # nothing beats the time-optimal bound
+    assert row["arf_overshoot"] <= 0.01
