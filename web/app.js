@@ -1,12 +1,56 @@
-// The workbench page: it talks only to the public REST and WebSocket API.
-"use strict";
-const api = (path) => `/api/v1${path}`;
-const $ = (id) => document.getElementById(id);
-let currentRun = null;
+// The workbench page: builds the views and wires them to the server's public REST and
+// WebSocket API (all calls are in api.js).
 
-async function loadStatus() {
-  const status = await (await fetch(api("/status"))).json();
-  $("robot").textContent = `${status.robot_name} · ${status.control_rate_hz} Hz`;
+import { AnalysisPanels } from "./analysis.js";
+import { ApiError, auth, loadFeatures, openStream, skills, system } from "./api.js";
+import { $, fmt } from "./dom.js";
+import { Editor } from "./editor.js";
+import { PropertiesForm } from "./forms.js";
+import { Library } from "./library.js";
+import { forceTarget, LivePlots } from "./live.js";
+import { Palette } from "./palette.js";
+import { RunPanel } from "./runpanel.js";
+import { RunsPage } from "./runs.js";
+import { Storage } from "./storage.js";
+import { TreeView } from "./tree.js";
+
+let messageTimer = null;
+function message(text, kind = "info") {
+  const box = $("message");
+  box.textContent = text;
+  box.dataset.kind = kind;
+  clearTimeout(messageTimer);
+  if (kind !== "error") messageTimer = setTimeout(() => (box.textContent = ""), 6000);
+}
+
+// The login dialog: shown when the server refuses the token (401), resolved on submit.
+function askToken(reason) {
+  const dialog = $("login");
+  $("login-message").textContent = reason;
+  return new Promise((resolve) => {
+    $("login-form").onsubmit = () => {
+      auth.set($("login-token").value.trim());
+      $("login-token").value = "";
+      resolve();
+    };
+    if (!dialog.open) dialog.showModal();
+  });
+}
+
+async function authorizedStatus() {
+  for (;;) {
+    try {
+      return await system.status();
+    } catch (err) {
+      if (!(err instanceof ApiError) || err.status !== 401) throw err;
+      const had = auth.token();
+      auth.set(null);
+      await askToken(had ? "The token was not accepted (wrong, revoked or expired). Paste a valid token, or open the login address taskbench serve printed." : "This server needs an access token. Open the login address that taskbench serve printed, or paste the token here.");
+    }
+  }
+}
+
+function showViewer(status) {
   if (status.viewer_url) {
     const url = new URL(status.viewer_url);
     url.hostname = window.location.hostname;
@@ -17,72 +61,110 @@ async function loadStatus() {
   }
 }
 
-function fieldInput(loc) {
-  // Maps an error location (body.program.target.position) to the inputs that set it.
-  const path = loc.slice(1).join(".");
-  const map = {
-    "program.target.position": ["x", "y", "z"],
-    "program.target.rpy": ["roll", "pitch", "yaw"],
-    "program.max_speed": ["max_speed"],
-  };
-  const key = Object.keys(map).find((k) => path.startsWith(k));
-  return key ? map[key] : [];
+function tabs(selector, attribute, onShow = () => {}) {
+  const buttons = [...document.querySelectorAll(selector)];
+  for (const b of buttons) {
+    b.addEventListener("click", () => {
+      for (const other of buttons) other.setAttribute("aria-selected", String(other === b));
+      onShow(b.dataset[attribute]);
+    });
+  }
 }
 
-$("move").addEventListener("submit", async (event) => {
-  event.preventDefault();
-  const form = new FormData(event.target);
-  const num = (k) => Number(form.get(k));
-  const rad = (k) => (num(k) * Math.PI) / 180;
-  document.querySelectorAll("input.invalid").forEach((el) => el.classList.remove("invalid"));
-  $("form-error").textContent = "";
-  const body = {
-    program: {
-      kind: "move_to",
-      target: { position: [num("x"), num("y"), num("z")], rpy: [rad("roll"), rad("pitch"), rad("yaw")] },
-      max_speed: num("max_speed"),
-    },
-  };
-  const response = await fetch(api("/runs"), {
-    method: "POST",
-    headers: { "Content-Type": "application/json" },
-    body: JSON.stringify(body),
+async function main() {
+  auth.adoptUrlToken();
+  const status = await authorizedStatus();
+  const features = await loadFeatures();
+  $("robot").textContent = `${status.robot_name} · ${status.control_rate_hz} Hz`;
+  $("logout").hidden = !auth.token();
+  $("logout").addEventListener("click", () => {
+    auth.set(null);
+    window.location.reload();
   });
-  const data = await response.json();
-  if (!response.ok) {
-    const errors = Array.isArray(data.detail) ? data.detail : [{ loc: [], msg: String(data.detail) }];
-    $("form-error").textContent = errors.map((e) => `${e.loc.slice(1).join(".")}: ${e.msg}`).join("; ");
-    errors.forEach((e) => fieldInput(e.loc).forEach((name) => event.target.elements[name].classList.add("invalid")));
-    return;
-  }
-  currentRun = data.id;
-  $("run-id").textContent = data.id;
-  $("run-status").textContent = data.status;
-});
+  auth.onUnauthorized(() => askToken("The server refused the token; log in again.").then(() => window.location.reload()));
+  showViewer(status);
 
-async function pollRun() {
-  if (currentRun) {
-    const run = await (await fetch(api(`/runs/${currentRun}`))).json();
-    $("run-status").textContent = run.reason ? `${run.status}: ${run.reason}` : run.status;
-    if (["succeeded", "failed", "stopped"].includes(run.status)) currentRun = null;
-  }
-  setTimeout(pollRun, 250);
-}
-
-function connect() {
-  const scheme = window.location.protocol === "https:" ? "wss" : "ws";
-  const ws = new WebSocket(`${scheme}://${window.location.host}${api("/stream")}?rate=20`);
-  const fmt = (v) => v.map((x) => x.toFixed(3)).join("  ");
-  ws.onmessage = (msg) => {
-    const f = JSON.parse(msg.data);
-    $("clock").textContent = `t = ${f.t.toFixed(2)} s`;
-    $("tcp").textContent = fmt(f.tcp.position);
-    $("force").textContent = fmt(f.wrench.slice(0, 3));
-    $("torque").textContent = fmt(f.wrench.slice(3));
+  const resolved = await skills.list();
+  const library = new Library(resolved, new Set(resolved.filter((s) => !s.user && s.origin !== "user").map((s) => s.name)));
+  const editor = new Editor();
+  const palette = new Palette($("palette"), (payload) => editor.add(payload));
+  const tree = new TreeView($("tree"), editor, library);
+  const form = new PropertiesForm($("properties"), editor, library);
+  const refreshPalette = () => palette.setGroups(library.groups());
+  const reloadLibrary = async () => {
+    const fresh = await skills.list();
+    library.skills = new Map(fresh.map((s) => [s.name, s]));
+    refreshPalette();
   };
-  ws.onclose = () => setTimeout(connect, 1000);
+
+  const live = new LivePlots((path) => {
+    const id = runPanel.nodeAt(path);
+    return id ? forceTarget(editor.node(id).node, library) : null;
+  });
+  const runPanel = new RunPanel({
+    editor, library, tree, features, onMessage: message,
+    onRunStarted: () => live.clear(),
+  });
+  const storage = new Storage({ editor, library, features, runPanel, message, reloadLibrary });
+  const analysis = new AnalysisPanels(features, message);
+  const runsPage = new RunsPage(features, message);
+
+  const name = $("program-name");
+  const timeout = $("program-timeout");
+  name.addEventListener("input", () => (editor.meta.name = name.value));
+  timeout.addEventListener("input", () => (editor.meta.timeout = timeout.value === "" ? undefined : Number(timeout.value)));
+  editor.subscribe((what) => {
+    if (what === "tree") {
+      name.value = editor.meta.name;
+      timeout.value = editor.meta.timeout ?? "";
+      library.setLocal(editor.meta.localSkills);
+      refreshPalette();
+    }
+    tree.render();
+    if (what !== "values") form.render();
+    const general = editor.errors.get("program") || [];
+    $("program-errors").hidden = !general.length;
+    $("program-errors").textContent = general.map((e) => e.msg).join("; ");
+  });
+  editor.changed();
+  editor.select(editor.root.id);
+
+  tabs(".tabs [role=tab]", "view", (view) => {
+    document.body.dataset.view = view;
+    $("view-workbench").hidden = view !== "workbench";
+    $("view-runs").hidden = view !== "runs";
+    if (view === "runs") runsPage.load();
+  });
+  tabs(".subtabs [role=tab]", "panel", (panel) => {
+    for (const p of document.querySelectorAll(".monitor .panel")) p.hidden = p.dataset.panel !== panel;
+  });
+
+  await runPanel.loadCell(status);
+  await storage.refreshList();
+  let opened = false;
+  openStream({
+    rate: 20,
+    onState: (state) => {
+      $("connection").dataset.state = state;
+      $("connection").textContent = state === "open" ? "live" : "stream offline";
+      if (state === "open") opened = true;
+      else if (!opened) system.status().catch(() => {}); // a refused socket: let a 401 show the login
+    },
+    onFrame: (frame) => {
+      const type = frame.type || "sample";
+      if (type === "sample") {
+        $("clock").textContent = `t = ${fmt(frame.t, 2)} s`;
+        live.onFrame(frame);
+        runPanel.onFrame(frame);
+      } else if (type === "events") runPanel.onEvent(frame);
+      else if (type === "identification") analysis.identification(frame);
+      else if (type === "synthesis") analysis.synthesis(frame);
+    },
+  });
+  document.body.dataset.ready = "true";
 }
 
-loadStatus();
-pollRun();
-connect();
+main().catch((err) => {
+  message(`The workbench could not start: ${err.message || err}`, "error");
+  console.error(err);
+});

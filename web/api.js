@@ -1,0 +1,187 @@
+// Every HTTP and WebSocket call of the workbench, in one place: the page's contract with the
+// server's public API (/api/v1, described by /openapi.json).
+
+const BASE = "/api/v1";
+const TOKEN_KEY = "taskbench.token";
+
+export class ApiError extends Error {
+  constructor(status, detail) {
+    super(typeof detail === "string" ? detail : `HTTP ${status}`);
+    this.status = status;
+    this.detail = detail; // a string, or FastAPI's list of {loc, msg, type}
+  }
+
+  // Field errors as [{loc, msg}], also for a plain-string detail (loc empty).
+  get fieldErrors() {
+    if (Array.isArray(this.detail)) return this.detail.map((e) => ({ loc: e.loc || [], msg: e.msg }));
+    return [{ loc: [], msg: this.message }];
+  }
+}
+
+const listeners = { unauthorized: [] };
+
+export const auth = {
+  token: () => sessionStorage.getItem(TOKEN_KEY),
+  // A ?token= in the address bar is taken once and removed from it (and from the history).
+  adoptUrlToken() {
+    const url = new URL(window.location.href);
+    const token = url.searchParams.get("token");
+    if (token) {
+      sessionStorage.setItem(TOKEN_KEY, token);
+      url.searchParams.delete("token");
+      history.replaceState(null, "", url.pathname + url.search + url.hash);
+    }
+    return token;
+  },
+  set(token) {
+    if (token) sessionStorage.setItem(TOKEN_KEY, token);
+    else sessionStorage.removeItem(TOKEN_KEY);
+  },
+  onUnauthorized(fn) {
+    listeners.unauthorized.push(fn);
+  },
+};
+
+async function request(method, path, body) {
+  const headers = {};
+  const token = auth.token();
+  if (token) headers.Authorization = `Bearer ${token}`;
+  if (body !== undefined) headers["Content-Type"] = "application/json";
+  const response = await fetch(BASE + path, {
+    method,
+    headers,
+    body: body === undefined ? undefined : JSON.stringify(body),
+  });
+  const text = await response.text();
+  let data = null;
+  try {
+    data = text ? JSON.parse(text) : null;
+  } catch {
+    data = text;
+  }
+  if (!response.ok) {
+    if (response.status === 401) listeners.unauthorized.forEach((fn) => fn());
+    const detail = data && typeof data === "object" && "detail" in data ? data.detail : data;
+    throw new ApiError(response.status, detail || response.statusText);
+  }
+  return data;
+}
+
+const get = (path) => request("GET", path);
+const post = (path, body) => request("POST", path, body ?? {});
+const put = (path, body) => request("PUT", path, body);
+const del = (path) => request("DELETE", path);
+const q = encodeURIComponent;
+
+// Which optional parts of the API this server offers, from its OpenAPI document: the page
+// shows "not available" for the rest instead of failing.
+export async function loadFeatures() {
+  const response = await fetch("/openapi.json");
+  const doc = response.ok ? await response.json() : {};
+  const paths = doc.paths || {};
+  const has = (path, method = "get") => Boolean(paths[BASE + path] && paths[BASE + path][method]);
+  return {
+    programs: has("/programs"),
+    validate: has("/programs/validate", "post"),
+    prototypes: has("/skills", "post"),
+    cell: has("/cell"),
+    estop: has("/estop", "post"),
+    quality: has("/runs/{run_id}/quality"),
+    recording: has("/runs/{run_id}/recording.csv"),
+    identifications: has("/identifications"),
+    syntheses: has("/syntheses"),
+  };
+}
+
+export const system = {
+  health: () => get("/health"),
+  status: () => get("/status"),
+  estop: () => post("/estop"),
+  estopReset: () => post("/estop/reset"),
+};
+
+export const skills = {
+  list: () => get("/skills"),
+  get: (name) => get(`/skills/${q(name)}`),
+  programSchema: () => get("/schema/program"),
+  createPrototype: (prototype) => post("/skills", prototype),
+  updatePrototype: (name, prototype) => put(`/skills/${q(name)}`, prototype),
+  deletePrototype: (name) => del(`/skills/${q(name)}`),
+};
+
+export const programs = {
+  list: () => get("/programs"),
+  get: (name) => get(`/programs/${q(name)}`),
+  save: (name, document) => put(`/programs/${q(name)}`, document),
+  create: (document) => post("/programs", document),
+  remove: (name) => del(`/programs/${q(name)}`),
+  validate: (document) => post("/programs/validate", document),
+};
+
+export const cell = {
+  get: () => get("/cell"),
+  put: (config) => put("/cell", config),
+};
+
+export const runs = {
+  start: (program) => post("/runs", { program }),
+  list: () => get("/runs"),
+  get: (id) => get(`/runs/${q(id)}`),
+  stop: (id) => post(`/runs/${q(id)}/stop`),
+  quality: (id) => get(`/runs/${q(id)}/quality`),
+  recordingUrl: (id, ext) => {
+    const token = auth.token();
+    return `${BASE}/runs/${q(id)}/recording.${ext}` + (token ? `?token=${q(token)}` : "");
+  },
+  recording: (id) => requestText(`/runs/${q(id)}/recording.csv`),
+};
+
+async function requestText(path) {
+  const headers = {};
+  const token = auth.token();
+  if (token) headers.Authorization = `Bearer ${token}`;
+  const response = await fetch(BASE + path, { headers });
+  if (!response.ok) throw new ApiError(response.status, response.statusText);
+  return response.text();
+}
+
+export const analysis = {
+  identifications: () => get("/identifications"),
+  startIdentification: (body) => post("/identifications", body),
+  syntheses: () => get("/syntheses"),
+  startSynthesis: (body) => post("/syntheses", body),
+  applySynthesis: (id) => post(`/syntheses/${q(id)}/apply`),
+};
+
+export const STREAM_TOPICS = [
+  "joints", "tool", "wrench", "constraints", "band", "monitors", "identification", "synthesis",
+  "events",
+];
+
+// The live stream: calls onFrame(frame) per JSON frame, onState("open" | "closed") on changes,
+// and reconnects after a drop. Returns a function that closes it for good.
+export function openStream({ rate = 20, onFrame, onState }) {
+  let socket = null;
+  let closed = false;
+  let retry = null;
+  const connect = () => {
+    const scheme = window.location.protocol === "https:" ? "wss" : "ws";
+    const params = new URLSearchParams({ rate: String(rate), topics: STREAM_TOPICS.join(",") });
+    const token = auth.token();
+    if (token) params.set("token", token);
+    socket = new WebSocket(`${scheme}://${window.location.host}${BASE}/stream?${params}`);
+    socket.onopen = () => onState("open");
+    socket.onmessage = (message) => onFrame(JSON.parse(message.data));
+    socket.onclose = (event) => {
+      onState("closed");
+      if (event.code === 4401 || event.code === 1008) listeners.unauthorized.forEach((fn) => fn());
+      if (!closed) retry = setTimeout(connect, 1000);
+    };
+  };
+  connect();
+  return () => {
+    closed = true;
+    clearTimeout(retry);
+    if (socket) socket.close();
+  };
+}

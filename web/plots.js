@@ -1,0 +1,261 @@
+// Canvas plots: a scrolling time plot with several series and an optional band, a line plot
+// of whole curves, and the complex plane for poles. Each canvas reports the number of points
+// it holds in `data-points` (tests and tools read it).
+
+const DPR = () => window.devicePixelRatio || 1;
+const FONT = "11px system-ui, sans-serif";
+const AXIS = "#6b7785";
+const GRID = "#e3e8ee";
+
+function niceTicks(lo, hi, count = 5) {
+  const span = hi - lo || 1;
+  const step0 = span / count;
+  const mag = 10 ** Math.floor(Math.log10(step0));
+  const step = [1, 2, 5, 10].map((m) => m * mag).find((s) => s >= step0) || mag * 10;
+  const ticks = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-12; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return ticks;
+}
+
+const label = (v) => (Math.abs(v) >= 1000 || (Math.abs(v) < 0.01 && v !== 0) ? v.toExponential(1) : String(Number(v.toPrecision(3))));
+
+class Canvas {
+  constructor(canvas, { title = "", unit = "", xunit = "s" } = {}) {
+    this.canvas = canvas;
+    this.title = title;
+    this.unit = unit;
+    this.xunit = xunit;
+    this.pending = false;
+    new ResizeObserver(() => this.request()).observe(canvas);
+  }
+
+  request() {
+    if (this.pending) return;
+    this.pending = true;
+    requestAnimationFrame(() => {
+      this.pending = false;
+      this.draw();
+    });
+  }
+
+  frame() {
+    const c = this.canvas;
+    const w = c.clientWidth;
+    const h = c.clientHeight;
+    if (c.width !== Math.round(w * DPR()) || c.height !== Math.round(h * DPR())) {
+      c.width = Math.round(w * DPR());
+      c.height = Math.round(h * DPR());
+    }
+    const g = c.getContext("2d");
+    g.setTransform(DPR(), 0, 0, DPR(), 0, 0);
+    g.clearRect(0, 0, w, h);
+    g.font = FONT;
+    return { g, w, h, box: { left: 48, right: w - 10, top: 20, bottom: h - 20 } };
+  }
+
+  axes(g, box, [x0, x1], [y0, y1], w) {
+    const sx = (x) => box.left + ((x - x0) / (x1 - x0 || 1)) * (box.right - box.left);
+    const sy = (y) => box.bottom - ((y - y0) / (y1 - y0 || 1)) * (box.bottom - box.top);
+    g.strokeStyle = GRID;
+    g.fillStyle = AXIS;
+    g.lineWidth = 1;
+    g.textAlign = "right";
+    g.textBaseline = "middle";
+    for (const t of niceTicks(y0, y1, 4)) {
+      g.beginPath();
+      g.moveTo(box.left, sy(t));
+      g.lineTo(box.right, sy(t));
+      g.stroke();
+      g.fillText(label(t), box.left - 4, sy(t));
+    }
+    g.textAlign = "center";
+    g.textBaseline = "top";
+    for (const t of niceTicks(x0, x1, 5)) g.fillText(label(t), sx(t), box.bottom + 4);
+    g.strokeStyle = AXIS;
+    g.strokeRect(box.left, box.top, box.right - box.left, box.bottom - box.top);
+    g.textAlign = "left";
+    g.textBaseline = "alphabetic";
+    g.fillStyle = "#243040";
+    g.font = "600 11px system-ui, sans-serif";
+    g.fillText(`${this.title}${this.unit ? ` [${this.unit}]` : ""}`, box.left, 13);
+    g.font = FONT;
+    g.fillStyle = AXIS;
+    g.textAlign = "right";
+    g.textBaseline = "top";
+    g.fillText(this.xunit, box.left - 4, box.bottom + 4);
+    return { sx, sy };
+  }
+
+  legend(g, box, series) {
+    const shown = series.filter((s) => s.label);
+    if (!shown.length) return;
+    g.font = FONT;
+    const widths = shown.map((s) => g.measureText(s.label).width + 22);
+    const total = widths.reduce((a, b) => a + b, 0);
+    let x = box.right - total - 4;
+    g.fillStyle = "rgba(255, 255, 255, 0.85)";
+    g.fillRect(x - 2, box.top + 2, total + 4, 16);
+    g.textAlign = "left";
+    g.textBaseline = "middle";
+    shown.forEach((s, i) => {
+      g.fillStyle = s.color;
+      g.fillRect(x, box.top + 9, 12, 3);
+      g.fillStyle = "#243040";
+      g.fillText(s.label, x + 15, box.top + 10);
+      x += widths[i];
+    });
+  }
+}
+
+function extent(arrays, pad = 0.08) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const a of arrays) for (const v of a) if (v !== null && Number.isFinite(v)) ((lo = Math.min(lo, v)), (hi = Math.max(hi, v)));
+  if (!Number.isFinite(lo)) return [-1, 1];
+  if (hi - lo < 1e-9) return [lo - 1, hi + 1];
+  const d = (hi - lo) * pad;
+  return [lo - d, hi + d];
+}
+
+function line(g, xs, ys, sx, sy, color, dash = []) {
+  g.strokeStyle = color;
+  g.lineWidth = 1.5;
+  g.setLineDash(dash);
+  g.beginPath();
+  let pen = false;
+  for (let i = 0; i < xs.length; i++) {
+    if (ys[i] === null || !Number.isFinite(ys[i])) {
+      pen = false;
+      continue;
+    }
+    if (pen) g.lineTo(sx(xs[i]), sy(ys[i]));
+    else g.moveTo(sx(xs[i]), sy(ys[i]));
+    pen = true;
+  }
+  g.stroke();
+  g.setLineDash([]);
+}
+
+// A scrolling plot of series over time: push(t, {name: value}) per sample.
+// options.band = [lowerName, upperName] fills between those two series.
+export class TimePlot extends Canvas {
+  constructor(canvas, { series, band = null, window = 10, max = 4000, ...rest }) {
+    super(canvas, rest);
+    this.series = series; // [{name, label, color, dash}]
+    this.band = band;
+    this.window = window; // [s] shown
+    this.max = max;
+    this.clear();
+  }
+
+  clear() {
+    this.t = [];
+    this.values = Object.fromEntries(this.series.map((s) => [s.name, []]));
+    this.canvas.dataset.points = "0";
+    this.request();
+  }
+
+  push(t, values) {
+    this.t.push(t);
+    for (const s of this.series) this.values[s.name].push(values[s.name] ?? null);
+    if (this.t.length > this.max) {
+      this.t.shift();
+      for (const s of this.series) this.values[s.name].shift();
+    }
+    this.canvas.dataset.points = String(this.t.length);
+    this.request();
+  }
+
+  // Replace all data at once (a recorded run): t array and {name: array}.
+  set(t, values) {
+    this.t = [...t];
+    this.values = Object.fromEntries(this.series.map((s) => [s.name, values[s.name] ? [...values[s.name]] : t.map(() => null)]));
+    this.canvas.dataset.points = String(this.t.length);
+    this.request();
+  }
+
+  draw() {
+    const { g, w, box } = this.frame();
+    const t1 = this.t.length ? this.t.at(-1) : this.window;
+    const t0 = this.window ? Math.max(this.t.length ? this.t[0] : 0, t1 - this.window) : this.t[0] ?? 0;
+    const first = this.t.findIndex((t) => t >= t0);
+    const from = first < 0 ? this.t.length : first;
+    const xs = this.t.slice(from);
+    const cols = Object.fromEntries(this.series.map((s) => [s.name, this.values[s.name].slice(from)]));
+    const range = extent(Object.values(cols));
+    const { sx, sy } = this.axes(g, box, [t0, Math.max(t1, t0 + 1e-3)], range, w);
+    g.save();
+    g.beginPath();
+    g.rect(box.left, box.top, box.right - box.left, box.bottom - box.top);
+    g.clip();
+    if (this.band) {
+      const [lo, hi] = this.band.map((n) => cols[n]);
+      g.fillStyle = "rgba(46, 125, 196, 0.13)";
+      g.beginPath();
+      let started = false;
+      for (let i = 0; i < xs.length; i++) if (hi[i] !== null) (started ? g.lineTo(sx(xs[i]), sy(hi[i])) : g.moveTo(sx(xs[i]), sy(hi[i])), (started = true));
+      for (let i = xs.length - 1; i >= 0; i--) if (lo[i] !== null) g.lineTo(sx(xs[i]), sy(lo[i]));
+      if (started) g.fill();
+    }
+    for (const s of this.series) line(g, xs, cols[s.name], sx, sy, s.color, s.dash || []);
+    g.restore();
+    this.legend(g, box, this.series);
+    if (!xs.length) {
+      g.fillStyle = AXIS;
+      g.textAlign = "center";
+      g.fillText(this.idle || "waiting for data", (box.left + box.right) / 2, (box.top + box.bottom) / 2);
+    }
+  }
+}
+
+// Whole curves at once (a predicted step response): set(x, {name: array}).
+export class CurvePlot extends TimePlot {
+  constructor(canvas, options) {
+    super(canvas, { ...options, window: 0 });
+  }
+}
+
+// Points in the complex plane with the unit circle (discrete-time poles).
+export class PolePlot extends Canvas {
+  constructor(canvas, options = {}) {
+    super(canvas, { xunit: "Re", ...options });
+    this.poles = [];
+    this.canvas.dataset.points = "0";
+  }
+
+  set(poles) {
+    this.poles = poles; // [[re, im], ...]
+    this.canvas.dataset.points = String(poles.length);
+    this.request();
+  }
+
+  draw() {
+    const { g, w, box } = this.frame();
+    const size = Math.min(box.right - box.left, box.bottom - box.top);
+    if (size <= 0) return;
+    const cx = (box.left + box.right) / 2;
+    box.left = cx - size / 2;
+    box.right = cx + size / 2;
+    box.bottom = box.top + size;
+    const r = Math.max(1.1, ...this.poles.map(([re, im]) => Math.hypot(re, im) * 1.1));
+    const { sx, sy } = this.axes(g, box, [-r, r], [-r, r], w);
+    g.strokeStyle = "#9aa7b4";
+    g.setLineDash([4, 3]);
+    g.beginPath();
+    g.ellipse(sx(0), sy(0), sx(1) - sx(0), sy(0) - sy(1), 0, 0, 2 * Math.PI);
+    g.stroke();
+    g.setLineDash([]);
+    g.strokeStyle = "#c0392b";
+    g.lineWidth = 2;
+    for (const [re, im] of this.poles) {
+      const x = sx(re);
+      const y = sy(im);
+      g.beginPath();
+      g.moveTo(x - 4, y - 4);
+      g.lineTo(x + 4, y + 4);
+      g.moveTo(x + 4, y - 4);
+      g.lineTo(x - 4, y + 4);
+      g.stroke();
+    }
+  }
+}

@@ -1,0 +1,243 @@
+// The run panel: the cell (robot profile, environment), run / stop / e-stop, the run's status,
+// its event log and which skill of the tree is active while it runs.
+
+import { ApiError, cell, programs, runs, system } from "./api.js";
+import { $, el } from "./dom.js";
+import { EventLog } from "./eventlog.js";
+import { locate, toDocument } from "./program.js";
+
+const FINAL = ["succeeded", "failed", "stopped"];
+
+export class RunPanel {
+  constructor({ editor, library, tree, features, onRunStarted, onMessage }) {
+    this.editor = editor;
+    this.library = library;
+    this.tree = tree;
+    this.features = features;
+    this.onRunStarted = onRunStarted;
+    this.message = onMessage;
+    this.run = null; // the run record being followed
+    this.index = {}; // node id -> planner path of the program the run was started with
+    this.log = new EventLog($("event-log"), (path) => this.describe(path));
+    $("run-start").addEventListener("click", () => this.start());
+    $("run-stop").addEventListener("click", () => this.stop());
+    $("estop").addEventListener("click", () => this.estop());
+    $("estop-reset").addEventListener("click", () => this.estopReset());
+    $("check").addEventListener("click", () => this.check());
+    if (!features.estop) for (const id of ["estop", "estop-reset"]) ($(id).disabled = true), ($(id).title = "The e-stop endpoint is not available on this server");
+    $("check").hidden = !features.validate;
+  }
+
+  async loadCell(status) {
+    const robot = $("cell-robot");
+    const environment = $("cell-environment");
+    if (!this.features.cell) {
+      robot.replaceChildren(el("option", { value: status.robot }, status.robot_name));
+      robot.disabled = true;
+      robot.title = "Set when the server starts (taskbench serve --robot)";
+      environment.replaceChildren(el("option", {}, "default cell"));
+      environment.disabled = true;
+      return;
+    }
+    try {
+      const config = await cell.get();
+      fillSelect(robot, config.robots || config.available_robots || [config.robot], config.robot);
+      const envs = config.environments || config.available_environments || [config.environment];
+      fillSelect(environment, envs, config.environment);
+      const update = async () => {
+        try {
+          await cell.put({ robot: robot.value, environment: environment.value });
+          this.message(`Cell: ${robot.value}, ${environment.value}`);
+        } catch (err) {
+          this.message(errorText(err), "error");
+        }
+      };
+      robot.onchange = update;
+      environment.onchange = update;
+    } catch (err) {
+      this.message(`Cell settings: ${errorText(err)}`, "error");
+    }
+  }
+
+  document() {
+    const { doc, index } = toDocument(this.editor.root, this.editor.meta, this.library.names());
+    return { doc, index };
+  }
+
+  // Server errors at the nodes and fields they name; returns how many.
+  showErrors(err, index) {
+    const errors = new Map();
+    const general = [];
+    for (const e of err.fieldErrors) {
+      const at = locate(e.loc, index);
+      if (at.nodeId) {
+        if (!errors.has(at.nodeId)) errors.set(at.nodeId, []);
+        errors.get(at.nodeId).push({ field: at.field, msg: e.msg });
+      } else general.push(`${at.field ? `${at.field}: ` : ""}${e.msg}`);
+    }
+    errors.set("program", general.map((msg) => ({ field: null, msg })));
+    this.editor.setErrors(errors);
+    const first = [...errors.keys()].find((k) => k !== "program");
+    if (first) this.editor.select(first);
+    const count = err.fieldErrors.length;
+    this.message(`${count} problem${count === 1 ? "" : "s"} in the program${general.length ? `: ${general.join("; ")}` : " — see the marked fields"}`, "error");
+    return count;
+  }
+
+  async check() {
+    const { doc, index } = this.document();
+    try {
+      await programs.validate(doc);
+      this.editor.setErrors(new Map());
+      this.message("The program is valid.", "ok");
+    } catch (err) {
+      if (err instanceof ApiError && err.status === 422) this.showErrors(err, index);
+      else this.message(errorText(err), "error");
+    }
+  }
+
+  async start() {
+    const { doc, index } = this.document();
+    try {
+      const run = await runs.start(doc);
+      this.editor.setErrors(new Map());
+      this.follow(run, index);
+      this.message(`Run ${run.id} started`, "ok");
+      this.onRunStarted(run);
+    } catch (err) {
+      if (err instanceof ApiError && err.status === 422) this.showErrors(err, index);
+      else this.message(errorText(err), "error");
+    }
+  }
+
+  follow(run, index) {
+    this.run = run;
+    this.index = index;
+    this.log.clear();
+    this.render();
+    this.poll();
+  }
+
+  async poll() {
+    const id = this.run && this.run.id;
+    if (!id) return;
+    try {
+      const run = await runs.get(id);
+      if (!this.run || this.run.id !== id) return;
+      this.run = run;
+      this.log.fromRecord(run);
+      this.render();
+      if (FINAL.includes(run.status)) {
+        this.tree.setActive(new Set(), null);
+        return;
+      }
+    } catch (err) {
+      this.message(errorText(err), "error");
+    }
+    setTimeout(() => this.poll(), 300);
+  }
+
+  async stop() {
+    if (!this.run) return;
+    try {
+      await runs.stop(this.run.id);
+    } catch (err) {
+      this.message(errorText(err), "error");
+    }
+  }
+
+  async estop() {
+    try {
+      await system.estop();
+      this.message("E-stop engaged: the robot is halted", "error");
+    } catch (err) {
+      this.message(errorText(err), "error");
+    }
+  }
+
+  async estopReset() {
+    try {
+      await system.estopReset();
+      this.message("E-stop released", "ok");
+    } catch (err) {
+      this.message(errorText(err), "error");
+    }
+  }
+
+  render() {
+    const run = this.run;
+    const status = run ? run.status : "idle";
+    const badge = $("run-status");
+    badge.textContent = status;
+    badge.dataset.status = status;
+    $("run-info").textContent = run ? `${run.id} · ${run.program.name || ""}${run.duration != null ? ` · ${run.duration.toFixed(2)} s` : ""}${run.reason ? ` · ${run.reason}` : ""}` : "No run yet";
+    const running = run && !FINAL.includes(run.status);
+    $("run-stop").disabled = !running;
+    $("run-start").disabled = Boolean(running);
+    document.body.dataset.run = status;
+  }
+
+  // A frame of the stream's events topic (servers that have one).
+  onEvent(frame) {
+    this.log.fromStream(frame, this.run && this.run.id);
+  }
+
+  // A sample frame: which skills are active (their constraints, monitors and bands carry the
+  // skills' paths).
+  onFrame(frame) {
+    if (!this.run || !frame.run || frame.run.id !== this.run.id) return;
+    const paths = [
+      ...(frame.constraints || []).map((c) => c.name),
+      ...(frame.monitors || []).map((m) => m.path.replace(/\.monitors\[\d+\]$/, "")),
+      ...(frame.bands || []).map((b) => b.path),
+    ].map((p) => p.replace(/^program\./, ""));
+    const byPath = Object.entries(this.index).map(([id, where]) => [where.path, id]);
+    const active = new Set();
+    let current = null;
+    let depth = -1;
+    for (const p of paths) {
+      for (const [path, id] of byPath) {
+        if (p === path || p.startsWith(`${path}.`)) {
+          active.add(id);
+          const d = path.split(".").length;
+          if (d > depth) ((depth = d), (current = id));
+        }
+      }
+    }
+    this.tree.setActive(active, current);
+    $("active-skill").textContent = current ? this.describe(this.index[current].path) : "–";
+  }
+
+  // The tree node a planner path belongs to: the deepest node whose path is a prefix of it.
+  nodeAt(path) {
+    const p = String(path).replace(/^program\./, "");
+    let best = null;
+    for (const [id, where] of Object.entries(this.index)) {
+      if ((p === where.path || p.startsWith(`${where.path}.`)) && (!best || where.path.length > this.index[best].path.length)) best = id;
+    }
+    return best;
+  }
+
+  // A planner path as the name of its tree node ("push", "move into contact (children[0])").
+  describe(path) {
+    const p = String(path).replace(/^program\./, "");
+    const id = this.nodeAt(p);
+    const found = id && this.editor.node(id);
+    if (!found) return p;
+    const n = found.node;
+    const name = (n.type === "skill" ? n.skill : n.name || n.type).replaceAll("_", " ");
+    const base = this.index[id].path;
+    return base === p ? name : `${name} (${p.slice(base.length + 1)})`;
+  }
+}
+
+function fillSelect(select, options, value) {
+  select.replaceChildren(...options.filter(Boolean).map((o) => (typeof o === "string" ? el("option", { value: o }, o) : el("option", { value: o.name }, o.display_name || o.name))));
+  select.value = value;
+  select.disabled = false;
+}
+
+export function errorText(err) {
+  if (err instanceof ApiError) return `${err.status}: ${err.fieldErrors.map((e) => e.msg).join("; ")}`;
+  return String(err.message || err);
+}
