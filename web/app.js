@@ -143,7 +143,7 @@ async function main() {
   await storage.refreshList();
   let opened = false;
   openStream({
-    rate: 20,
+    rate: 30,
     onState: (state) => {
       $("connection").dataset.state = state;
       $("connection").textContent = state === "open" ? "live" : "stream offline";

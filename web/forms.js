@@ -220,7 +220,7 @@ export class PropertiesForm {
         node.fails_on = node.fails_on.filter((x) => x !== m.event);
         e.changed();
       } }, "✕");
-      box.append(el("div", { class: "monitor-head" }, kind, event, effect, remove));
+      box.append(el("div", { class: "monitor-head" }, kind, event, remove, effect));
       for (const [f, spec] of Object.entries(MONITOR_FIELDS[m.kind] || {})) {
         const control = input(spec, m[f], (v) => {
           if (v === undefined) delete m[f];

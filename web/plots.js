@@ -177,7 +177,7 @@ export class TimePlot extends Canvas {
   draw() {
     const { g, w, box } = this.frame();
     const t1 = this.t.length ? this.t.at(-1) : this.window;
-    const t0 = this.window ? Math.max(this.t.length ? this.t[0] : 0, t1 - this.window) : this.t[0] ?? 0;
+    const t0 = this.window ? t1 - this.window : (this.t[0] ?? 0);
     const first = this.t.findIndex((t) => t >= t0);
     const from = first < 0 ? this.t.length : first;
     const xs = this.t.slice(from);

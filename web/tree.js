@@ -25,6 +25,13 @@ export function summary(node, library) {
   return parts.join(" · ");
 }
 
+function copyIcon() {
+  const svg = document.createElementNS("http://www.w3.org/2000/svg", "svg");
+  svg.setAttribute("viewBox", "0 0 12 12");
+  svg.innerHTML = '<rect x="0.5" y="3.5" width="8" height="8" fill="none" stroke="currentColor"/><path d="M3.5 3.5v-3h8v8h-3" fill="none" stroke="currentColor"/>';
+  return svg;
+}
+
 export class TreeView {
   constructor(container, editor, library) {
     this.container = container;
@@ -121,7 +128,7 @@ export class TreeView {
       button("↓", "Move down", () => e.shift(node.id, 1)),
       button("→", "Nest into the structure above", () => e.indent(node.id)),
       button("←", "Move out of this structure", () => e.outdent(node.id)),
-      button("⧉", "Duplicate", () => e.duplicate(node.id)),
+      button(copyIcon(), "Duplicate", () => e.duplicate(node.id)),
       button("✕", "Remove", () => e.remove(node.id)),
     );
   }

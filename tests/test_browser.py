@@ -1,0 +1,193 @@
+"""The workbench page in headless Chromium against a real server: a new user builds "move into
+contact, then push 20 N" from the palette, saves it, runs it on the UR5 and watches the band;
+a bad value is shown at its field; the runs page; the layout at two screen sizes.
+
+The journey's steps share one page and run in file order; each step writes a screenshot to
+tests/artifacts/browser/.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from playwright.sync_api import Browser, Page, expect, sync_playwright
+
+from tests.browser_support import ARTIFACTS, Workbench, chromium_path, serve
+
+TIMEOUT_MS = 30_000
+
+
+@pytest.fixture(scope="module")
+def bench(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Workbench]:
+    with serve(tmp_path_factory.mktemp("data")) as workbench:
+        yield workbench
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Browser]:
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=chromium_path(), args=["--no-sandbox"])
+        yield browser
+        browser.close()
+
+
+@pytest.fixture(scope="module")
+def page(browser: Browser, bench: Workbench) -> Iterator[Page]:
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.set_default_timeout(TIMEOUT_MS)
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(bench.page_url())
+    page.wait_for_selector("body[data-ready=true]")
+    yield page
+    page.close()
+    assert not errors, f"the page raised: {errors}"
+
+
+def shot(page: Page, name: str) -> Path:
+    path = ARTIFACTS / f"{name}.png"
+    page.screenshot(path=str(path))
+    return path
+
+
+def points(page: Page, canvas: str) -> int:
+    return int(page.get_attribute(f"#{canvas}", "data-points") or "0")
+
+
+def test_the_token_leaves_the_address_bar(page: Page, bench: Workbench) -> None:
+    if bench.login_url is None:
+        pytest.skip("this server has no authentication (it printed no login address)")
+    assert "token=" not in page.url
+    assert page.evaluate("sessionStorage.getItem('taskbench.token')") == bench.token()
+
+
+def test_a_new_user_builds_move_into_contact_then_push(page: Page) -> None:
+    shot(page, "01-opened")
+    root = page.locator(".tree-row").first
+    # drag and drop from the palette onto the root sequence
+    page.drag_and_drop(".palette-item[data-item=move_into_contact]", ".tree-row >> nth=0")
+    contact = page.locator(".tree-row[data-skill=move_into_contact]")
+    expect(contact).to_have_count(1)
+    contact.click()
+    page.select_option("[data-field=direction] select", "-z")
+    # the keyboard/button alternative: select the sequence, press + on the palette item
+    root.click()
+    page.click(".palette-item[data-item=push_and_hold] button.add")
+    push = page.locator(".tree-row[data-skill=push]")
+    expect(push).to_have_count(1)
+    push.click()
+    page.fill("[data-field=force] input", "20")
+    page.locator(".tree-row[data-skill=concurrency]").click()
+    page.fill("[data-field='monitors.0.seconds'] input", "5")
+    page.fill("#program-name", "press 20 N")
+    expect(push.locator(".tree-summary")).to_contain_text("20 N")
+    # the tree: sequence [move into contact, concurrency [push P0, hold pose P1]]
+    rows = page.locator(".tree-row")
+    expect(rows).to_have_count(5)
+    skills = [rows.nth(i).get_attribute("data-skill") for i in range(5)]
+    assert skills == ["sequence", "move_into_contact", "concurrency", "push", "hold_pose"]
+    assert page.locator(".tree-row[data-skill=hold_pose] .badge.priority").inner_text() == "P1"
+    shot(page, "02-built")
+
+
+def test_the_program_is_saved_under_its_name(page: Page, bench: Workbench) -> None:
+    if not bench.has("/programs"):
+        pytest.skip("this server has no /api/v1/programs (stored programs)")
+    page.click("#program-save")
+    page.wait_for_selector("body[data-saved='press 20 N']")
+    stored = bench.api("/programs")
+    assert isinstance(stored, list) and any(p["name"] == "press 20 N" for p in stored)
+    shot(page, "03-saved")
+
+
+def test_the_program_runs_on_the_ur5_and_the_band_plot_follows(
+    page: Page, bench: Workbench
+) -> None:
+    assert page.locator("#robot").inner_text().startswith("UR5")
+    before = points(page, "plot-band")
+    page.click("#run-start")
+    # the active skill is highlighted in the tree while the tool moves down
+    page.wait_for_selector(".tree-row.current[data-skill=move_into_contact]")
+    shot(page, "04-moving")
+    page.wait_for_function("document.querySelector('#plot-band').dataset.points > 5")
+    first = points(page, "plot-band")
+    page.wait_for_function(f"document.querySelector('#plot-band').dataset.points > {first + 5}")
+    assert points(page, "plot-band") > first > before
+    assert points(page, "plot-force") > 0
+    shot(page, "05-pressing")
+    expect(page.locator("#run-status")).to_have_attribute("data-status", "succeeded", timeout=TIMEOUT_MS)
+    log = page.locator("#event-log")
+    expect(log).to_contain_text("run succeeded")
+    expect(log).to_contain_text("fired “contact”")
+    expect(log).to_contain_text("fired “held”")
+    runs = bench.api("/runs")
+    assert isinstance(runs, list)
+    assert runs[-1]["status"] == "succeeded" and runs[-1]["program"]["name"] == "press 20 N"
+    expect(page.locator(".tree-row.current")).to_have_count(0)
+    shot(page, "06-succeeded")
+
+
+def test_the_runs_page_lists_the_run_with_its_record(page: Page, bench: Workbench) -> None:
+    page.click("#tab-runs")
+    row = page.locator("#runs-table tr", has_text="press 20 N").first
+    expect(row).to_contain_text("succeeded")
+    row.click()
+    detail = page.locator("#run-detail")
+    expect(detail).to_contain_text("PPC safeguard activations")
+    runs = bench.api("/runs")
+    assert isinstance(runs, list)
+    activations = len(runs[-1]["force_events"])
+    expect(page.locator("#plot-run-safeguards")).to_have_attribute("data-points", str(activations))
+    if bench.has("/runs/{run_id}/recording.csv"):
+        expect(detail.locator("a", has_text="CSV")).to_have_count(1)
+    else:
+        expect(detail).to_contain_text("not available on this server")
+    shot(page, "07-runs")
+    page.click("#tab-workbench")
+
+
+def test_a_value_out_of_range_is_shown_at_its_field(page: Page) -> None:
+    page.locator(".tree-row[data-skill=push]").click()
+    page.fill("[data-field=force] input", "500")
+    page.click("#run-start")
+    field = page.locator("[data-field=force]")
+    expect(field).to_have_class("field invalid")
+    expect(field.locator(".field-error")).to_contain_text("above the maximum 150")
+    expect(page.locator(".tree-row[data-skill=push] .marker.error")).to_have_count(1)
+    shot(page, "08-out-of-range")
+
+
+def test_a_missing_required_value_is_shown_at_its_field(page: Page) -> None:
+    page.fill("[data-field=force] input", "")
+    page.click("#run-start")
+    field = page.locator("[data-field=force]")
+    expect(field.locator(".field-error")).to_contain_text("required parameter")
+    assert page.locator("#run-status").get_attribute("data-status") == "succeeded"  # no new run
+    shot(page, "09-missing")
+
+
+@pytest.mark.parametrize("size", [(1280, 800), (1920, 1080)])
+def test_the_panes_do_not_overlap(browser: Browser, bench: Workbench, size: tuple[int, int]) -> None:
+    width, height = size
+    page = browser.new_page(viewport={"width": width, "height": height})
+    page.goto(bench.page_url() if bench.login_url is None else f"{bench.url}/?token={bench.token()}")
+    page.wait_for_selector("body[data-ready=true]")
+    boxes = page.eval_on_selector_all(
+        "#view-workbench > .pane, header.topbar",
+        "els => els.map(e => { const r = e.getBoundingClientRect();"
+        " return [r.left, r.top, r.right, r.bottom]; })",
+    )
+    assert len(boxes) == 6
+    for i, a in enumerate(boxes):
+        assert a[0] >= 0 and a[1] >= 0 and a[2] <= width and a[3] <= height, a
+        for b in boxes[i + 1 :]:
+            overlap = min(a[2], b[2]) - max(a[0], b[0]), min(a[3], b[3]) - max(a[1], b[1])
+            assert overlap[0] <= 0 or overlap[1] <= 0, (a, b)
+    status = bench.api("/status")
+    assert isinstance(status, dict)
+    assert page.get_attribute("#viewer", "src") == f"{status['viewer_url']}/"
+    shot(page, f"10-layout-{width}x{height}")
+    page.close()
