@@ -68,6 +68,25 @@ def ensure_environment() -> None:
     STAMP.write_text(wanted)
 
 
+def ensure_chromium() -> None:
+    """The browser tests drive Debian's ``chromium`` (Playwright's own browsers are never
+    downloaded); installed with apt-get when missing, as root or with sudo."""
+    if shutil.which("chromium"):
+        return
+    sudo = [] if os.geteuid() == 0 else (["sudo", "-n"] if shutil.which("sudo") else None)
+    message = (
+        "bootstrap: the browser tests need the 'chromium' executable: apt-get install chromium"
+    )
+    if shutil.which("apt-get") is None or sudo is None:
+        sys.exit(message)
+    say("installing chromium with apt-get (for the browser tests)")
+    try:
+        run(*sudo, "apt-get", "update", "-q")
+        run(*sudo, "apt-get", "install", "-y", "-q", "chromium")
+    except subprocess.CalledProcessError:
+        sys.exit(message)
+
+
 def main(argv: list[str]) -> int:
     if not argv or argv[0] not in ("serve", "test"):
         print(__doc__)
@@ -77,6 +96,7 @@ def main(argv: list[str]) -> int:
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ.get('PATH', '')}")
     if command == "serve":
         os.execve(BIN / "taskbench", [str(BIN / "taskbench"), "serve", *rest], env)
+    ensure_chromium()
     steps = [
         [BIN / "ruff", "check", "."],
         [BIN / "ruff", "format", "--check", "."],

@@ -118,14 +118,16 @@ def test_the_program_runs_on_the_ur5_and_the_band_plot_follows(
     assert points(page, "plot-band") > first > before
     assert points(page, "plot-force") > 0
     shot(page, "05-pressing")
-    expect(page.locator("#run-status")).to_have_attribute("data-status", "succeeded", timeout=TIMEOUT_MS)
+    expect(page.locator("#run-status")).to_have_attribute(
+        "data-status", "succeeded", timeout=TIMEOUT_MS
+    )
     log = page.locator("#event-log")
     expect(log).to_contain_text("run succeeded")
     expect(log).to_contain_text("fired “contact”")
     expect(log).to_contain_text("fired “held”")
-    runs = bench.api("/runs")
-    assert isinstance(runs, list)
-    assert runs[-1]["status"] == "succeeded" and runs[-1]["program"]["name"] == "press 20 N"
+    run = bench.api(f"/runs/{page.get_attribute('#run-status', 'data-run')}")
+    assert isinstance(run, dict)
+    assert run["status"] == "succeeded" and run["program"]["name"] == "press 20 N"
     expect(page.locator(".tree-row.current")).to_have_count(0)
     shot(page, "06-succeeded")
 
@@ -137,9 +139,9 @@ def test_the_runs_page_lists_the_run_with_its_record(page: Page, bench: Workbenc
     row.click()
     detail = page.locator("#run-detail")
     expect(detail).to_contain_text("PPC safeguard activations")
-    runs = bench.api("/runs")
-    assert isinstance(runs, list)
-    activations = len(runs[-1]["force_events"])
+    run = bench.api(f"/runs/{page.get_attribute('#run-status', 'data-run')}")
+    assert isinstance(run, dict)
+    activations = len(run["force_events"])
     expect(page.locator("#plot-run-safeguards")).to_have_attribute("data-points", str(activations))
     if bench.has("/runs/{run_id}/recording.csv"):
         expect(detail.locator("a", has_text="CSV")).to_have_count(1)
@@ -170,10 +172,14 @@ def test_a_missing_required_value_is_shown_at_its_field(page: Page) -> None:
 
 
 @pytest.mark.parametrize("size", [(1280, 800), (1920, 1080)])
-def test_the_panes_do_not_overlap(browser: Browser, bench: Workbench, size: tuple[int, int]) -> None:
+def test_the_panes_do_not_overlap(
+    browser: Browser, bench: Workbench, size: tuple[int, int]
+) -> None:
     width, height = size
     page = browser.new_page(viewport={"width": width, "height": height})
-    page.goto(bench.page_url() if bench.login_url is None else f"{bench.url}/?token={bench.token()}")
+    page.goto(
+        bench.page_url() if bench.login_url is None else f"{bench.url}/?token={bench.token()}"
+    )
     page.wait_for_selector("body[data-ready=true]")
     boxes = page.eval_on_selector_all(
         "#view-workbench > .pane, header.topbar",

@@ -115,7 +115,7 @@ export const programs = {
   save: (name, document) => put(`/programs/${q(name)}`, document),
   create: (document) => post("/programs", document),
   remove: (name) => del(`/programs/${q(name)}`),
-  validate: (document) => post("/programs/validate", document),
+  validate: (runRequest) => post("/programs/validate", runRequest), // {valid, errors}
 };
 
 export const cell = {

@@ -85,7 +85,7 @@ async function main() {
   showViewer(status);
 
   const resolved = await skills.list();
-  const library = new Library(resolved, new Set(resolved.filter((s) => !s.user && s.origin !== "user").map((s) => s.name)));
+  const library = new Library(resolved, new Set(resolved.filter((s) => s.builtin !== false).map((s) => s.name)));
   const editor = new Editor();
   const palette = new Palette($("palette"), (payload) => editor.add(payload));
   const tree = new TreeView($("tree"), editor, library);

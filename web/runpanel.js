@@ -7,6 +7,8 @@ import { EventLog } from "./eventlog.js";
 import { locate, toDocument } from "./program.js";
 
 const FINAL = ["succeeded", "failed", "stopped"];
+const ROBOTS = ["ur5", "panda", "xarm7"]; // the profiles taskbench ships
+const PLATES = [260, 10800, 18200, 25584, 54600]; // plate stiffness [N/m] of the reference experiments
 
 export class RunPanel {
   constructor({ editor, library, tree, features, onRunStarted, onMessage }) {
@@ -28,32 +30,43 @@ export class RunPanel {
     $("check").hidden = !features.validate;
   }
 
+  // The cell as GET /cell reports it ({config: {robot, environment, overrides}, robot_name,
+  // control_rate_hz}); PUT /cell takes the config back with another robot or plate.
   async loadCell(status) {
     const robot = $("cell-robot");
-    const environment = $("cell-environment");
+    const plate = $("cell-environment");
     if (!this.features.cell) {
       robot.replaceChildren(el("option", { value: status.robot }, status.robot_name));
-      robot.disabled = true;
-      robot.title = "Set when the server starts (taskbench serve --robot)";
-      environment.replaceChildren(el("option", {}, "default cell"));
-      environment.disabled = true;
+      plate.replaceChildren(el("option", {}, "default cell"));
+      for (const s of [robot, plate]) ((s.disabled = true), (s.title = "Set when the server starts (taskbench serve --robot); this server has no /cell"));
       return;
     }
     try {
-      const config = await cell.get();
-      fillSelect(robot, config.robots || config.available_robots || [config.robot], config.robot);
-      const envs = config.environments || config.available_environments || [config.environment];
-      fillSelect(environment, envs, config.environment);
+      let current = await cell.get();
+      const show = (out) => {
+        current = out;
+        const c = out.config;
+        fillSelect(robot, [...new Set([c.robot, ...ROBOTS])], c.robot);
+        const stiffness = c.environment.plate.stiffness;
+        fillSelect(plate, [...new Set([stiffness, ...PLATES])].sort((a, b) => a - b).map((k) => ({ name: String(k), display_name: `plate ${k.toLocaleString("en")} N/m` })), String(stiffness));
+        $("robot").textContent = `${out.robot_name} · ${out.control_rate_hz} Hz`;
+      };
+      show(current);
       const update = async () => {
+        const c = current.config;
+        const config = { ...c, robot: robot.value, environment: { ...c.environment, plate: { ...c.environment.plate, stiffness: Number(plate.value) } } };
+        this.message("Rebuilding the cell…");
+        for (const s of [robot, plate]) s.disabled = true;
         try {
-          await cell.put({ robot: robot.value, environment: environment.value });
-          this.message(`Cell: ${robot.value}, ${environment.value}`);
+          show(await cell.put(config));
+          this.message(`Cell: ${current.robot_name}, plate ${plate.value} N/m`, "ok");
         } catch (err) {
-          this.message(errorText(err), "error");
+          show(current);
+          this.message(`Cell not changed: ${errorText(err)}`, "error");
         }
       };
       robot.onchange = update;
-      environment.onchange = update;
+      plate.onchange = update;
     } catch (err) {
       this.message(`Cell settings: ${errorText(err)}`, "error");
     }
@@ -87,9 +100,11 @@ export class RunPanel {
   async check() {
     const { doc, index } = this.document();
     try {
-      await programs.validate(doc);
-      this.editor.setErrors(new Map());
-      this.message("The program is valid.", "ok");
+      const result = await programs.validate({ program: doc }); // {valid, errors: [{loc, msg}]}
+      if (result.valid) {
+        this.editor.setErrors(new Map());
+        this.message("The program is valid.", "ok");
+      } else this.showErrors(new ApiError(422, result.errors), index);
     } catch (err) {
       if (err instanceof ApiError && err.status === 422) this.showErrors(err, index);
       else this.message(errorText(err), "error");
@@ -170,6 +185,7 @@ export class RunPanel {
     const badge = $("run-status");
     badge.textContent = status;
     badge.dataset.status = status;
+    badge.dataset.run = run ? run.id : "";
     $("run-info").textContent = run ? `${run.id} · ${run.program.name || ""}${run.duration != null ? ` · ${run.duration.toFixed(2)} s` : ""}${run.reason ? ` · ${run.reason}` : ""}` : "No run yet";
     const running = run && !FINAL.includes(run.status);
     $("run-stop").disabled = !running;

@@ -10,11 +10,11 @@ export class RunsPage {
     this.features = features;
     this.message = message;
     this.safeguards = new TimePlot($("plot-run-safeguards"), {
-      title: "PPC safeguard activations: error and bound", unit: "N", window: 0,
+      title: "PPC safeguards: error, bound", unit: "N", window: 0,
       series: [{ name: "bound", label: "bound", color: "#7fa8d1" }, { name: "error", label: "error", color: "#c0392b" }],
     });
     this.recording = new TimePlot($("plot-run-recording"), {
-      title: "Recording", unit: "", window: 0,
+      title: "Recorded force", unit: "N", window: 0,
       series: [{ name: "a", label: "", color: "#1f6fb2" }, { name: "b", label: "", color: "#c0392b" }, { name: "c", label: "", color: "#2e8b57" }],
     });
     this.safeguards.idle = "no safeguard acted in this run";
@@ -28,7 +28,7 @@ export class RunsPage {
       list.sort((a, b) => b.created_at - a.created_at);
       const rows = list.map((r) => el("tr", { "data-run": r.id, tabIndex: 0, onclick: () => this.show(r.id), onkeydown: (e) => e.key === "Enter" && this.show(r.id) },
         el("td", {}, new Date(r.created_at * 1000).toLocaleTimeString()),
-        el("td", {}, r.program.name || r.program.kind || ""),
+        el("td", {}, r.program_name || r.program.name || r.program.kind || ""),
         el("td", {}, r.robot),
         el("td", {}, el("span", { class: "status", "data-status": r.status }, r.status)),
         el("td", { class: "num" }, r.duration != null ? `${r.duration.toFixed(2)} s` : "–"),
@@ -50,18 +50,23 @@ export class RunsPage {
       ["position error at the end", run.position_error != null ? `${(run.position_error * 1000).toFixed(2)} mm` : "–"],
       ["events", String(run.events.length)], ["PPC safeguard activations", String(run.force_events.length)],
     ];
-    if (quality) for (const [k, v] of Object.entries(quality)) if (typeof v !== "object") facts.push([k.replaceAll("_", " "), typeof v === "number" ? fmt(v, 3) : String(v)]);
+    if (quality) {
+      facts.push(["quality", quality.outcome], ["cycle time", quality.cycle_time != null ? `${fmt(quality.cycle_time, 3)} s` : "–"]);
+      facts.push(["band compliance", quality.band_compliance != null ? `${fmt(quality.band_compliance * 100, 1)} %` : "no force band"]);
+      facts.push(["peak contact force", quality.peak_force ? `${fmt(quality.peak_force.magnitude, 2)} N` : "–"]);
+    }
     const links = this.features.recording
       ? [el("a", { href: runs.recordingUrl(id, "csv"), download: `${id}.csv` }, "Recording (CSV)"), el("a", { href: runs.recordingUrl(id, "mcap"), download: `${id}.mcap` }, "Recording (MCAP)")]
       : [el("span", { class: "muted" }, "Recordings (CSV, MCAP) are not available on this server.")];
-    detail.replaceChildren(
+    const parts = [
       el("h3", {}, `${run.program.name || "run"} · ${run.id}`),
       el("dl", { class: "facts" }, ...facts.flatMap(([k, v]) => [el("dt", {}, k), el("dd", {}, v)])),
       quality ? null : el("p", { class: "muted" }, this.features.quality ? "No quality record for this run." : "Quality records are not available on this server."),
       el("div", { class: "downloads" }, ...links),
       el("h4", {}, "Events"),
       el("ol", { class: "event-log compact" }, ...run.events.map((e) => el("li", {}, el("span", { class: "ev-t" }, `${fmt(e.t, 2)} s`), el("span", { class: "ev-text" }, `${e.path.replace(/^program\./, "")}: ${e.event}`)))),
-    );
+    ];
+    detail.replaceChildren(...parts.filter(Boolean));
     const f = run.force_events;
     this.safeguards.set(f.map((e) => e.t), { error: f.map((e) => e.error), bound: f.map((e) => e.bound) });
     if (this.features.recording) await this.plotRecording(id);
@@ -74,7 +79,7 @@ export class RunsPage {
       const names = head.split(",");
       const cols = names.map((_, i) => lines.map((l) => Number(l.split(",")[i])));
       const ti = Math.max(0, names.indexOf("t"));
-      const wanted = ["force_error", "fz", "tcp_z", "error", "z"].map((n) => names.indexOf(n)).filter((i) => i >= 0 && i !== ti);
+      const wanted = ["wrench_fz", "contact_fz", "wrench_fx", "wrench_fy"].map((n) => names.indexOf(n)).filter((i) => i >= 0 && i !== ti);
       const picks = (wanted.length ? wanted : names.map((_, i) => i).filter((i) => i !== ti)).slice(0, 3);
       this.recording.series.forEach((s, k) => (s.label = picks[k] !== undefined ? names[picks[k]] : ""));
       this.recording.set(cols[ti], Object.fromEntries(this.recording.series.map((s, k) => [s.name, picks[k] !== undefined ? cols[picks[k]] : []])));

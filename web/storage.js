@@ -32,8 +32,8 @@ export class Storage {
     if (!this.features.programs) return;
     try {
       const list = await programs.list();
-      const names = list.map((p) => p.name);
-      $("program-open").replaceChildren(el("option", { value: "" }, "Open stored program…"), ...names.map((n) => el("option", { value: n }, n)));
+      const option = (p) => el("option", { value: p.name }, p.builtin ? `${p.name} (example)` : p.name);
+      $("program-open").replaceChildren(el("option", { value: "" }, "Open stored program…"), ...list.map(option));
     } catch (err) {
       this.message(`Stored programs: ${err.message}`, "error");
     }
@@ -43,7 +43,7 @@ export class Storage {
     if (!name) return;
     try {
       const stored = await programs.get(name);
-      this.load(stored.document || stored.program || stored);
+      this.load(stored.program);
     } catch (err) {
       this.message(`Cannot open ${name}: ${err.message}`, "error");
     }
