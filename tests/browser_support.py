@@ -102,7 +102,11 @@ def serve(data_dir: Path, realtime_factor: float = 6.0) -> Iterator[Workbench]:
         yield bench
     finally:
         process.terminate()
-        process.wait(10)
+        try:
+            process.wait(10)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait(10)
 
 
 def chromium_path() -> str:

@@ -64,6 +64,25 @@ def test_the_token_leaves_the_address_bar(page: Page, bench: Workbench) -> None:
     assert page.evaluate("sessionStorage.getItem('taskbench.token')") == bench.token()
 
 
+def test_without_a_token_the_login_form_asks_for_one(browser: Browser, bench: Workbench) -> None:
+    if bench.login_url is None:
+        pytest.skip("this server has no authentication (it printed no login address)")
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(f"{bench.url}/")
+    expect(page.locator("#login")).to_be_visible()
+    page.fill("#login-token", "not-a-token")
+    page.click("#login-form button[type=submit]")
+    expect(page.locator("#login-message")).to_contain_text("not accepted")
+    shot(page, "00-login-refused")
+    page.fill("#login-token", bench.token() or "")
+    page.click("#login-form button[type=submit]")
+    page.wait_for_selector("body[data-ready=true]")
+    expect(page.locator("#connection")).to_have_attribute("data-state", "open")
+    page.click("#logout")
+    expect(page.locator("#login")).to_be_visible()
+    page.close()
+
+
 def test_a_new_user_builds_move_into_contact_then_push(page: Page) -> None:
     shot(page, "01-opened")
     root = page.locator(".tree-row").first
@@ -100,6 +119,13 @@ def test_the_program_is_saved_under_its_name(page: Page, bench: Workbench) -> No
     page.wait_for_selector("body[data-saved='press 20 N']")
     stored = bench.api("/programs")
     assert isinstance(stored, list) and any(p["name"] == "press 20 N" for p in stored)
+    # the pressing part as a new skill of the library, offered in the palette
+    page.locator(".tree-row[data-skill=concurrency]").click()
+    page.once("dialog", lambda dialog: dialog.accept("press_for_a_while"))
+    page.click("#program-prototype")
+    expect(page.locator(".palette-item[data-item=press_for_a_while]")).to_have_count(1)
+    skill = bench.api("/skills/press_for_a_while")
+    assert isinstance(skill, dict) and skill["builtin"] is False and skill["kind"] == "concurrency"
     shot(page, "03-saved")
 
 

@@ -263,7 +263,9 @@ export class PropertiesForm {
       ));
     });
     section.append(el("button", { type: "button", class: "small", disabled: !states.length, onclick: () => {
-      node.transitions.push({ source: states[0], event: "done", target: states[1] || "succeeded" });
+      // from the first state without a way out, to the state after it (or the end)
+      const source = states.find((st) => !node.transitions.some((t) => t.source === st)) || states[0];
+      node.transitions.push({ source, event: "done", target: states[states.indexOf(source) + 1] || "succeeded" });
       e.changed();
     } }, "+ Transition"));
     return section;

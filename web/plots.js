@@ -82,7 +82,7 @@ class Canvas {
     g.fillStyle = AXIS;
     g.textAlign = "right";
     g.textBaseline = "top";
-    g.fillText(this.xunit, box.left - 4, box.bottom + 4);
+    g.fillText(this.xunit, box.left - 10, box.bottom + 4);
     return { sx, sy };
   }
 

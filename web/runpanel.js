@@ -7,7 +7,7 @@ import { EventLog } from "./eventlog.js";
 import { locate, toDocument } from "./program.js";
 
 const FINAL = ["succeeded", "failed", "stopped"];
-const ROBOTS = ["ur5", "panda", "xarm7"]; // the profiles taskbench ships
+const ROBOTS = { ur5: "UR5", panda: "Franka Panda", xarm7: "xArm7" }; // the profiles taskbench ships
 const PLATES = [260, 10800, 18200, 25584, 54600]; // plate stiffness [N/m] of the reference experiments
 
 export class RunPanel {
@@ -46,7 +46,8 @@ export class RunPanel {
       const show = (out) => {
         current = out;
         const c = out.config;
-        fillSelect(robot, [...new Set([c.robot, ...ROBOTS])], c.robot);
+        const names = { ...ROBOTS, [c.robot]: out.robot_name };
+        fillSelect(robot, Object.entries(names).map(([name, display_name]) => ({ name, display_name })), c.robot);
         const stiffness = c.environment.plate.stiffness;
         fillSelect(plate, [...new Set([stiffness, ...PLATES])].sort((a, b) => a - b).map((k) => ({ name: String(k), display_name: `plate ${k.toLocaleString("en")} N/m` })), String(stiffness));
         $("robot").textContent = `${out.robot_name} · ${out.control_rate_hz} Hz`;
@@ -152,31 +153,26 @@ export class RunPanel {
     setTimeout(() => this.poll(), 300);
   }
 
-  async stop() {
-    if (!this.run) return;
+  // A command to the server; its error (409: already ended, 404: no e-stop) in the status line.
+  async command(call, done = null, kind = "ok") {
     try {
-      await runs.stop(this.run.id);
+      await call();
+      if (done) this.message(done, kind);
     } catch (err) {
       this.message(errorText(err), "error");
     }
   }
 
-  async estop() {
-    try {
-      await system.estop();
-      this.message("E-stop engaged: the robot is halted", "error");
-    } catch (err) {
-      this.message(errorText(err), "error");
-    }
+  stop() {
+    if (this.run) this.command(() => runs.stop(this.run.id));
   }
 
-  async estopReset() {
-    try {
-      await system.estopReset();
-      this.message("E-stop released", "ok");
-    } catch (err) {
-      this.message(errorText(err), "error");
-    }
+  estop() {
+    this.command(() => system.estop(), "E-stop engaged: the robot is halted", "error");
+  }
+
+  estopReset() {
+    this.command(() => system.estopReset(), "E-stop released");
   }
 
   render() {

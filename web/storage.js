@@ -17,8 +17,8 @@ export class Storage {
     $("program-open").addEventListener("change", (e) => this.open(e.target.value));
     if (!features.programs) {
       $("program-save").title = "Saving on the server is not available here; use Export";
-      $("program-open").hidden = true;
     }
+    $("program-open").hidden = !features.programs;
     if (!features.prototypes) $("program-prototype").title = "Skill prototypes cannot be stored on this server";
   }
 
