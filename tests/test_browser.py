@@ -12,9 +12,12 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+import yaml
 from playwright.sync_api import Browser, Page, expect, sync_playwright
 
+from controlcore.skills.document import ProgramDocument
 from tests.browser_support import ARTIFACTS, Workbench, chromium_path, serve
+from tests.test_serve import ROOT
 
 TIMEOUT_MS = 30_000
 
@@ -170,7 +173,11 @@ def test_the_runs_page_lists_the_run_with_its_record(page: Page, bench: Workbenc
     activations = len(run["force_events"])
     expect(page.locator("#plot-run-safeguards")).to_have_attribute("data-points", str(activations))
     if bench.has("/runs/{run_id}/recording.csv"):
-        expect(detail.locator("a", has_text="CSV")).to_have_count(1)
+        with page.expect_download() as download:
+            page.click("[data-download=csv]")
+        header = Path(download.value.path()).read_text().splitlines()[0].split(",")
+        assert "t" in header and "wrench_fz" in header
+        expect(page.locator("#plot-run-recording")).not_to_have_attribute("data-points", "0")
     else:
         expect(detail).to_contain_text("not available on this server")
     shot(page, "07-runs")
@@ -223,3 +230,38 @@ def test_the_panes_do_not_overlap(
     assert page.get_attribute("#viewer", "src") == f"{status['viewer_url']}/"
     shot(page, f"10-layout-{width}x{height}")
     page.close()
+
+
+def test_a_yaml_program_imports_into_the_tree_and_exports_again(page: Page) -> None:
+    example = ROOT / "skill_library" / "programs" / "press_on_plate.yaml"
+    page.set_input_files("#program-import", str(example))
+    expect(page.locator("#program-name")).to_have_value("press on plate")
+    skills = page.locator(".tree-row").evaluate_all("rows => rows.map(r => r.dataset.skill)")
+    assert skills == ["sequence", "move_to", "move_into_contact", "press_and_hold"]
+    # press_and_hold has parameters of its own: it stays a skill of the program, in the palette
+    expect(page.locator(".palette-item[data-item=press_and_hold]")).to_have_count(1)
+    with page.expect_download() as download:
+        page.click("#program-export")
+    exported = yaml.safe_load(Path(download.value.path()).read_text())
+    original = yaml.safe_load(example.read_text())
+    document = ProgramDocument.model_validate(exported)
+    assert document.name == original["name"] and document.timeout == original["timeout"]
+    by_name = {s.name: s for s in document.skills}
+    assert set(by_name) == {"press_on_plate", "press_and_hold"}
+    root_children = by_name[document.root.skill].children or []
+    assert [c.skill for c in root_children] == ["move_to", "move_into_contact", "press_and_hold"]
+    assert root_children[2].values == {"force": 10.0}
+
+
+def test_identification_and_synthesis_say_when_the_server_lacks_them(
+    page: Page, bench: Workbench
+) -> None:
+    for panel, path in (("identification", "/identifications"), ("synthesis", "/syntheses")):
+        page.click(f".subtabs button[data-panel={panel}]")
+        note = page.locator(f"#{panel}-note")
+        if bench.has(path):
+            expect(note).to_be_hidden()
+        else:
+            expect(note).to_contain_text("not available on this server")
+    shot(page, "11-identification")
+    page.click(".subtabs button[data-panel=plots]")

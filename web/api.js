@@ -42,10 +42,13 @@ export const auth = {
   },
 };
 
-async function request(method, path, body) {
-  const headers = {};
+function authHeaders() {
   const token = auth.token();
-  if (token) headers.Authorization = `Bearer ${token}`;
+  return token ? { Authorization: `Bearer ${token}` } : {};
+}
+
+async function request(method, path, body) {
+  const headers = authHeaders();
   if (body !== undefined) headers["Content-Type"] = "application/json";
   const response = await fetch(BASE + path, {
     method,
@@ -129,20 +132,19 @@ export const runs = {
   get: (id) => get(`/runs/${q(id)}`),
   stop: (id) => post(`/runs/${q(id)}/stop`),
   quality: (id) => get(`/runs/${q(id)}/quality`),
-  recordingUrl: (id, ext) => {
-    const token = auth.token();
-    return `${BASE}/runs/${q(id)}/recording.${ext}` + (token ? `?token=${q(token)}` : "");
-  },
-  recording: (id) => requestText(`/runs/${q(id)}/recording.csv`),
+  // The recording file (csv or mcap) as a Blob: fetched with the token header, since a plain
+  // link cannot send it.
+  recordingFile: (id, ext) => requestBody(`/runs/${q(id)}/recording.${ext}`, (r) => r.blob()),
+  recording: (id) => requestBody(`/runs/${q(id)}/recording.csv`, (r) => r.text()),
 };
 
-async function requestText(path) {
-  const headers = {};
-  const token = auth.token();
-  if (token) headers.Authorization = `Bearer ${token}`;
-  const response = await fetch(BASE + path, { headers });
-  if (!response.ok) throw new ApiError(response.status, response.statusText);
-  return response.text();
+async function requestBody(path, read) {
+  const response = await fetch(BASE + path, { headers: authHeaders() });
+  if (!response.ok) {
+    if (response.status === 401) listeners.unauthorized.forEach((fn) => fn());
+    throw new ApiError(response.status, response.statusText);
+  }
+  return read(response);
 }
 
 export const analysis = {

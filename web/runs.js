@@ -56,7 +56,7 @@ export class RunsPage {
       facts.push(["peak contact force", quality.peak_force ? `${fmt(quality.peak_force.magnitude, 2)} N` : "–"]);
     }
     const links = this.features.recording
-      ? [el("a", { href: runs.recordingUrl(id, "csv"), download: `${id}.csv` }, "Recording (CSV)"), el("a", { href: runs.recordingUrl(id, "mcap"), download: `${id}.mcap` }, "Recording (MCAP)")]
+      ? ["csv", "mcap"].map((ext) => el("button", { type: "button", class: "small", "data-download": ext, onclick: () => this.download(id, ext) }, `Download recording (${ext.toUpperCase()})`))
       : [el("span", { class: "muted" }, "Recordings (CSV, MCAP) are not available on this server.")];
     const parts = [
       el("h3", {}, `${run.program.name || "run"} · ${run.id}`),
@@ -70,6 +70,18 @@ export class RunsPage {
     const f = run.force_events;
     this.safeguards.set(f.map((e) => e.t), { error: f.map((e) => e.error), bound: f.map((e) => e.bound) });
     if (this.features.recording) await this.plotRecording(id);
+  }
+
+  async download(id, ext) {
+    try {
+      const blob = await runs.recordingFile(id, ext);
+      const link = el("a", { href: URL.createObjectURL(blob), download: `${id}.${ext}` });
+      document.body.append(link);
+      link.click();
+      link.remove();
+    } catch (err) {
+      this.message(`No recording: ${err.message}`, "error");
+    }
   }
 
   async plotRecording(id) {

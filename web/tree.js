@@ -10,6 +10,12 @@ const MOVE_TYPE = "application/x-taskbench-node";
 
 // A short description of a skill use: "push  -z · 20 N".
 export function summary(node, library) {
+  if (node.type === "concurrency" && node.children.length) {
+    const levels = new Map(); // priority -> names; equal priorities share a level
+    for (const c of node.children) levels.set(c.priority || 0, [...(levels.get(c.priority || 0) || []), (c.type === "skill" ? c.skill : c.type).replaceAll("_", " ")]);
+    const order = [...levels.keys()].sort((a, b) => a - b).map((p) => levels.get(p).join(" = "));
+    return `${node.name ? `${node.name.replaceAll("_", " ")} · ` : ""}priority: ${order.join(" > ")}`;
+  }
   if (isComposite(node)) return node.name ? node.name.replaceAll("_", " ") : "";
   const skill = library.resolve(node.skill);
   if (!skill) return "unknown skill";
