@@ -92,7 +92,7 @@ def serve(data_dir: Path, realtime_factor: float = 6.0) -> Iterator[Workbench]:
 
     threading.Thread(target=collect, daemon=True).start()
     try:
-        deadline = time.monotonic() + 60.0
+        deadline = time.monotonic() + 120.0  # a first start compiles the solver kernels
         while not _answers(f"{bench.url}/api/v1/health"):
             if process.poll() is not None or time.monotonic() > deadline:
                 raise AssertionError("taskbench serve did not start:\n" + "".join(bench.output))

@@ -36,8 +36,8 @@ export class LivePlots {
       ],
     });
     this.residuals = new TimePlot($("plot-residuals"), {
-      title: "Constraint residuals by level", unit: "",
-      series: [0, 1, 2, 3].map((l) => ({ name: `l${l}`, label: `level ${l}`, color: [C.red, C.blue, C.green, C.purple][l] })),
+      title: "Constraint residuals per solver level", unit: "",
+      series: [0, 1, 2, 3].map((l) => ({ name: `l${l}`, label: `L${l}`, color: [C.red, C.blue, C.green, C.purple][l] })),
     });
     this.band.idle = "no force band (starts when a push skill runs)";
     this.force.idle = "no push skill active";

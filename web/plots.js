@@ -86,24 +86,20 @@ class Canvas {
     return { sx, sy };
   }
 
+  // Swatches and labels right-aligned in the title row, above the plot area.
   legend(g, box, series) {
     const shown = series.filter((s) => s.label);
-    if (!shown.length) return;
     g.font = FONT;
-    const widths = shown.map((s) => g.measureText(s.label).width + 22);
-    const total = widths.reduce((a, b) => a + b, 0);
-    let x = box.right - total - 4;
-    g.fillStyle = "rgba(255, 255, 255, 0.85)";
-    g.fillRect(x - 2, box.top + 2, total + 4, 16);
     g.textAlign = "left";
     g.textBaseline = "middle";
-    shown.forEach((s, i) => {
+    let x = box.right - shown.reduce((sum, s) => sum + g.measureText(s.label).width + 22, 0) + 7;
+    for (const s of shown) {
       g.fillStyle = s.color;
-      g.fillRect(x, box.top + 9, 12, 3);
+      g.fillRect(x, 8, 12, 3);
       g.fillStyle = "#243040";
-      g.fillText(s.label, x + 15, box.top + 10);
-      x += widths[i];
-    });
+      g.fillText(s.label, x + 15, 10);
+      x += g.measureText(s.label).width + 22;
+    }
   }
 }
 

@@ -145,6 +145,7 @@ export class RunPanel {
       this.render();
       if (FINAL.includes(run.status)) {
         this.tree.setActive(new Set(), null);
+        $("active-skill").textContent = "–";
         return;
       }
     } catch (err) {
