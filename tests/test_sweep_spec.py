@@ -65,6 +65,9 @@ def test_repetitions_run_with_consecutive_seeds() -> None:
          "grid.variants.slow", "controller: 'pid' is not one of proportional, ppc, impedance"),
         ({"grid": {"variants": {"slow": {"press_and_hold": {"force": 500.0}}}}},
          "grid.variants.slow", "above the maximum 100"),
+        ({"program": {"name": "press_on_plate", "overrides": {"push": {"band": 0.0}}},
+          "grid": {"variants": {"a": {}, "b": {}}}},
+         "program.overrides", "below the minimum 0.1"),
     ],
 )  # fmt: skip
 def test_an_invalid_spec_names_the_field(

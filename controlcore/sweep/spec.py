@@ -143,8 +143,21 @@ class SweepSpec(_Model):
             raise SweepSpecError(
                 "grid", f"{self.grid.size * self.repetitions} cells; at most {MAX_CELLS}"
             )
+        source = self.program
+        field = "program.name" if source.document is None else "program.document"
+        base_error: SweepSpecError | None = None
+        try:  # the program alone may lack values that every variant gives
+            check_program(self.base_program(), self.cell, "program.overrides" if
+                          source.overrides else field)  # fmt: skip
+        except SweepSpecError as exc:
+            base_error = exc
         for variant in self.grid.variants:
-            check_program(self.program_for(variant), self.cell, f"grid.variants.{variant}")
+            try:
+                check_program(self.program_for(variant), self.cell, f"grid.variants.{variant}")
+            except SweepSpecError:
+                if base_error is not None:  # the program's fault, not the variant's
+                    raise base_error from None
+                raise
         return self
 
     def base_program(self) -> ProgramDocument:
