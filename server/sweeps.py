@@ -2,8 +2,10 @@
 own, so a request only starts, watches, cancels or reads a sweep.
 
 Meant to be built in the app's lifespan and mounted later as ``POST /api/v1/sweeps``
-(``start``), ``GET /api/v1/sweeps/{id}`` (``progress``), ``POST /api/v1/sweeps/{id}/cancel``
-and ``GET /api/v1/sweeps/{id}/report`` (``result`` through ``build_report``).
+(``start``; the body through ``SweepSpec.from_dict``, a ``SweepSpecError`` answered 422 with
+:func:`spec_error_detail`), ``GET /api/v1/sweeps/{id}`` (``progress``),
+``POST /api/v1/sweeps/{id}/cancel`` and ``GET /api/v1/sweeps/{id}/report`` (``result``
+through ``build_report``).
 """
 
 from __future__ import annotations
@@ -17,11 +19,18 @@ import uuid
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from controlcore.errors import RuntimeStateError, UnknownNameError
+from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
 from controlcore.sweep import Backend, SweepProgress, SweepResult, SweepSpec, SweepStore, run_sweep
 from controlcore.sweep.backends import LocalBackend
 
 log = logging.getLogger(__name__)
+
+
+def spec_error_detail(exc: SweepSpecError) -> list[dict[str, object]]:
+    """The 422 ``detail`` of an invalid sweep spec sent as a request body, in the shape of the
+    API's other validation errors (``loc`` starts with ``body``; indices are numbers)."""
+    loc: list[object] = ["body", *(int(p) if p.isdigit() else p for p in exc.field.split("."))]
+    return [{"loc": loc, "msg": exc.reason, "type": "value_error"}]
 
 
 class SweepState(enum.StrEnum):

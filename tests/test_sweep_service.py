@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from controlcore.errors import RuntimeStateError, UnknownNameError
+from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
 from controlcore.sweep import JsonDirectoryStore
-from server.sweeps import SweepService, SweepState, SweepStatus
+from server.sweeps import SweepService, SweepState, SweepStatus, spec_error_detail
 from tests.sweep_specs import short_press
 
 
@@ -42,3 +42,11 @@ def test_a_sweep_runs_in_the_background_and_its_result_is_stored(tmp_path: Path)
             service.progress("nope")
     finally:
         service.close()
+
+
+def test_an_invalid_spec_becomes_the_apis_validation_detail() -> None:
+    with pytest.raises(SweepSpecError) as caught:
+        short_press(grid={"stiffness": [260.0, 0.0]})
+    (detail,) = spec_error_detail(caught.value)
+    assert detail["loc"] == ["body", "grid", "stiffness", 1]
+    assert "greater than 0" in str(detail["msg"])

@@ -145,10 +145,10 @@ class SweepSpec(_Model):
             )
         source = self.program
         field = "program.name" if source.document is None else "program.document"
+        field = "program.overrides" if source.overrides else field
         base_error: SweepSpecError | None = None
         try:  # the program alone may lack values that every variant gives
-            check_program(self.base_program(), self.cell, "program.overrides" if
-                          source.overrides else field)  # fmt: skip
+            check_program(self.base_program(), self.cell, field)
         except SweepSpecError as exc:
             base_error = exc
         for variant in self.grid.variants:
