@@ -372,7 +372,7 @@ class Runtime:
             return None
         for level in result.levels:
             for task in level:
-                if not np.all(np.isfinite(task.rate)):
+                if not math.isfinite(float(task.rate.sum())):  # a NaN or inf anywhere
                     self._fault(Fault(FaultKind.NON_FINITE, f"constraint {task.name} "
                                       f"commanded {task.rate.tolist()}"))  # fmt: skip
                     return None

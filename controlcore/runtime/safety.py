@@ -16,6 +16,7 @@ from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 from controlcore.errors import ConfigurationError
@@ -111,10 +112,10 @@ class SafetyMonitor:
             raise ConfigurationError(
                 f"safety workspace is empty: min {self.workspace_min} >= max {self.workspace_max}"
             )
+        # joints without finite limits (continuous joints) are not checked
         finite = np.isfinite(lower) & np.isfinite(upper)
-        self._guarded = np.flatnonzero(finite)
-        self._lower = lower[finite] + config.joint_margin
-        self._upper = upper[finite] - config.joint_margin
+        self._lower = np.where(finite, lower + config.joint_margin, -np.inf)
+        self._upper = np.where(finite, upper - config.joint_margin, np.inf)
         self._joint_names = joint_names
         self._last_t = -math.inf
         self._stale = 0
@@ -169,32 +170,61 @@ class SafetyMonitor:
                     FaultKind.SENSOR_STALE,
                     f"no new sensor report for {self._stale} cycles (last at t={t:.3f} s)",
                 )
-        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(contact))):
+        code, index, value = _violation(
+            q, contact, tcp, self._lower, self._upper, self.workspace_min, self.workspace_max,
+            self.force_limit, self.torque_limit,
+        )  # fmt: skip
+        if code == _OK:
+            return None
+        if code == _NON_FINITE:
             return Fault(FaultKind.NON_FINITE, "the robot reported a non-finite value")
-        force = math.sqrt(float(contact[:3] @ contact[:3]))
-        if force > self.force_limit:
+        if code == _FORCE:
             return Fault(
                 FaultKind.FORCE_LIMIT,
-                f"contact force {force:.1f} N exceeds the limit {self.force_limit:.1f} N",
+                f"contact force {value:.1f} N exceeds the limit {self.force_limit:.1f} N",
             )
-        torque = math.sqrt(float(contact[3:] @ contact[3:]))
-        if torque > self.torque_limit:
+        if code == _TORQUE:
             return Fault(
                 FaultKind.TORQUE_LIMIT,
-                f"contact torque {torque:.2f} N m exceeds the limit {self.torque_limit:.2f} N m",
+                f"contact torque {value:.2f} N m exceeds the limit {self.torque_limit:.2f} N m",
             )
-        guarded = q[self._guarded]
-        outside = np.flatnonzero((guarded < self._lower) | (guarded > self._upper))
-        if outside.size:
-            j = int(self._guarded[outside[0]])
+        if code == _JOINT:
             return Fault(
                 FaultKind.JOINT_LIMIT,
-                f"joint {self._joint_names[j]} at {q[j]:.3f} rad is at its limit",
+                f"joint {self._joint_names[index]} at {value:.3f} rad is at its limit",
             )
-        if np.any(tcp < self.workspace_min) or np.any(tcp > self.workspace_max):
-            return Fault(
-                FaultKind.WORKSPACE,
-                f"tool centre point {np.round(tcp, 3).tolist()} m left the workspace "
-                f"{self.workspace_min.round(3).tolist()} .. {self.workspace_max.round(3).tolist()}",
-            )
-        return None
+        return Fault(
+            FaultKind.WORKSPACE,
+            f"tool centre point {np.round(tcp, 3).tolist()} m left the workspace "
+            f"{self.workspace_min.round(3).tolist()} .. {self.workspace_max.round(3).tolist()}",
+        )
+
+
+_OK, _NON_FINITE, _FORCE, _TORQUE, _JOINT, _WORKSPACE = range(6)
+
+
+@njit(cache=True)
+def _violation(
+    q: Vector, contact: Vector, tcp: Vector, lower: Vector, upper: Vector, w_min: Vector,
+    w_max: Vector, force_limit: float, torque_limit: float,
+) -> tuple[int, int, float]:  # fmt: skip
+    """The first limit the measurement violates: (code, joint index, value)."""
+    for v in q:
+        if not np.isfinite(v):
+            return _NON_FINITE, 0, 0.0
+    for v in contact:
+        if not np.isfinite(v):
+            return _NON_FINITE, 0, 0.0
+    force = np.sqrt(contact[0] ** 2 + contact[1] ** 2 + contact[2] ** 2)
+    if force > force_limit:
+        return _FORCE, 0, force
+    torque = np.sqrt(contact[3] ** 2 + contact[4] ** 2 + contact[5] ** 2)
+    if torque > torque_limit:
+        return _TORQUE, 0, torque
+    for j in range(q.shape[0]):
+        if q[j] < lower[j] or q[j] > upper[j]:
+            return _JOINT, j, q[j]
+    for i in range(3):
+        if tcp[i] < w_min[i] or tcp[i] > w_max[i]:
+            return _WORKSPACE, i, tcp[i]
+    return _OK, 0, 0.0
