@@ -2,26 +2,60 @@
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
-from fastapi import FastAPI
+from fastapi import Depends, FastAPI
+from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
 
 import controlcore
+from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.runtime import Runtime
 from server import errors
+from server.auth import authorize, document_security
+from server.broadcast import Broadcaster
+from server.events import EventWatcher
+from server.hub import Hub
 from server.loop import ControlLoop
-from server.routes import runs, skills, stream, system
+from server.metrics import Metrics
+from server.metrics import router as metrics_router
+from server.observe import RequestObserver
+from server.routes import runs, skills, stream, system, tokens
 from server.services import Services
 from server.settings import Settings
+from server.tokens import TokenStore
 from server.viewer import SceneViewer
 
 log = logging.getLogger(__name__)
 
 API_PREFIX = "/api/v1"
+
+
+def cell_profile(settings: Settings) -> RobotProfile:
+    """The robot profile, at ``control_rate_hz`` when that setting overrides its rate."""
+    profile = load_profile(settings.robot)
+    if settings.control_rate_hz is not None:
+        profile = profile.model_copy(update={"control_rate_hz": settings.control_rate_hz})
+    return profile
+
+
+def open_tokens(settings: Settings) -> TokenStore:
+    """The token store; at first start (or with TASKBENCH_ADMIN_TOKEN) the admin token, and a
+    login address printed for a generated one."""
+    store = TokenStore(settings.data_dir / "auth.db")
+    if settings.auth:
+        given = settings.admin_token.get_secret_value() if settings.admin_token else None
+        secret = store.ensure_admin(given)
+        if secret is not None:
+            host = "127.0.0.1" if settings.host in ("0.0.0.0", "::") else settings.host
+            print(f"taskbench: admin login  http://{host}:{settings.port}/?token={secret}",
+                  flush=True)  # fmt: skip
+    return store
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -30,13 +64,23 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
-        runtime = Runtime(settings.robot)
+        app.state.tokens = open_tokens(settings)
+        runtime = Runtime(cell_profile(settings))
         loop = ControlLoop(runtime, settings.realtime_factor)
+        metrics = Metrics(loop.period)
+        loop.on_period = metrics.loop_period.observe
         viewer = (
             SceneViewer(runtime, settings.host, settings.viser_port) if settings.viewer else None
         )
-        app.state.services = Services(settings, runtime, loop, viewer)
+        hub = Hub()
+        broadcaster = Broadcaster(
+            runtime, hub, EventWatcher(runtime, loop, hub), settings.stream_backlog
+        )
+        services = Services(settings, runtime, loop, viewer, hub, broadcaster)
+        metrics.watch(services)
+        app.state.services, app.state.metrics = services, metrics
         loop.start()
+        producer = asyncio.create_task(broadcaster.run(), name="taskbench-stream")
         if viewer is not None:
             viewer.start()
         log.info(
@@ -48,6 +92,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         try:
             yield
         finally:
+            producer.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await producer
             loop.stop()
             if viewer is not None:
                 viewer.stop()
@@ -57,12 +104,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         version=controlcore.__version__,
         description="Task-space robot control workbench: programs, runs and live streams.",
         lifespan=lifespan,
+        dependencies=[Depends(authorize)],  # the one place access is decided (server/auth.py)
     )
+    app.state.settings = settings
     errors.install(app)
+    app.add_middleware(RequestObserver, access_log=settings.access_log)
+    if settings.allowed_origins:  # else no CORS headers: the page's own origin only
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=settings.allowed_origins,
+            allow_methods=["GET", "POST", "PUT", "PATCH", "DELETE"],
+            allow_headers=["Authorization", "Content-Type", "Idempotency-Key"],
+        )
     app.include_router(system.router, prefix=API_PREFIX)
     app.include_router(runs.router, prefix=API_PREFIX)
     app.include_router(skills.router, prefix=API_PREFIX)
     app.include_router(stream.router, prefix=API_PREFIX)
+    app.include_router(tokens.router, prefix=API_PREFIX)
+    app.include_router(metrics_router)
     web_dir = settings.web_dir
     if (web_dir / "index.html").is_file():
         app.mount("/web", StaticFiles(directory=web_dir), name="web")
@@ -72,5 +131,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             return FileResponse(web_dir / "index.html")
     else:
         log.warning("no workbench page in %s; serving the API only", web_dir)
-
+    document_security(app)
     return app

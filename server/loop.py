@@ -6,6 +6,7 @@ import logging
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict
@@ -39,11 +40,20 @@ class ControlLoop:
     than bursting to catch up.
     """
 
-    def __init__(self, runtime: Runtime, realtime_factor: float = 1.0, window: int = 2000) -> None:
+    def __init__(
+        self,
+        runtime: Runtime,
+        realtime_factor: float = 1.0,
+        window: int = 2000,
+        on_period: Callable[[float], None] | None = None,
+    ) -> None:
+        """``on_period(seconds)`` is called from the loop thread with every measured period
+        (it must be quick: the metrics histogram)."""
         if realtime_factor <= 0.0:
             raise ValueError(f"realtime_factor must be > 0, got {realtime_factor}")
         self.runtime = runtime
         self.period = runtime.dt / realtime_factor
+        self.on_period = on_period
         self._periods: deque[float] = deque(maxlen=window)
         self._ticks_us: deque[float] = deque(maxlen=window)
         self._ticks = 0
@@ -63,6 +73,18 @@ class ControlLoop:
     @property
     def running(self) -> bool:
         return self._thread.is_alive()
+
+    @property
+    def ticks(self) -> int:
+        return self._ticks
+
+    @property
+    def overruns(self) -> int:
+        return self._overruns
+
+    @property
+    def errors(self) -> int:
+        return self._errors
 
     def stats(self) -> LoopStats:
         periods = np.array(self._periods) * 1e3
@@ -96,6 +118,8 @@ class ControlLoop:
                 next_deadline = now
             if last_start is not None:
                 self._periods.append(now - last_start)
+                if self.on_period is not None:
+                    self.on_period(now - last_start)
             last_start = now
             try:
                 self.runtime.step()

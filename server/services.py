@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from fastapi import Request
 
 from controlcore.runtime.runtime import Runtime
+from server.broadcast import Broadcaster
+from server.hub import Hub
 from server.loop import ControlLoop
 from server.settings import Settings
 from server.viewer import SceneViewer
@@ -18,6 +20,8 @@ class Services:
     runtime: Runtime
     loop: ControlLoop
     viewer: SceneViewer | None
+    hub: Hub  # publish(topic, payload) from any thread reaches the stream's subscribers
+    broadcaster: Broadcaster
 
 
 def get_services(request: Request) -> Services:

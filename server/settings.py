@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Annotated, Literal
 
 import platformdirs
-from pydantic import Field, field_validator
-from pydantic_settings import BaseSettings, SettingsConfigDict
+from pydantic import Field, SecretStr, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from controlcore.robots.profile import available_profiles
 
@@ -34,6 +35,35 @@ class Settings(BaseSettings):
     )
     viewer: bool = Field(True, description="start the viser 3D view")
     stream_rate_hz: float = Field(30.0, gt=0.0, le=200.0, description="default stream rate")
+    stream_send_timeout_s: float = Field(
+        5.0, gt=0.0, le=600.0, description="a stream client whose frame is not taken within "
+        "this time is dropped"
+    )  # fmt: skip
+    stream_backlog: int = Field(
+        256, ge=1, le=100_000, description="discrete messages (events ...) a stream client may "
+        "fall behind before it is dropped"
+    )  # fmt: skip
+    control_rate_hz: float | None = Field(
+        None, gt=0.0, le=1000.0, description="run the control loop at this rate instead of the "
+        "profile's (physics stays at 1 kHz, so 1000 / rate must be a whole number)"
+    )  # fmt: skip
+    auth: bool = Field(True, description="require bearer tokens (off only for local development)")
+    admin_token: SecretStr | None = Field(
+        None, description="secret of the token 'admin' (else one is generated at first start)"
+    )
+    allowed_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list, description="other origins whose pages may call the API "
+        "(comma-separated; empty: the workbench's own origin only)"
+    )  # fmt: skip
+    log_format: Literal["text", "json"] = Field("text", description="text or JSON lines")
+    access_log: bool = Field(True, description="log every HTTP request")
+
+    @field_validator("allowed_origins", mode="before")
+    @classmethod
+    def _comma_separated(cls, value: object) -> object:
+        if isinstance(value, str):
+            return [o.strip().rstrip("/") for o in value.split(",") if o.strip()]
+        return value
 
     @field_validator("robot")
     @classmethod
@@ -41,4 +71,11 @@ class Settings(BaseSettings):
         known = available_profiles()
         if value not in known:
             raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
+        return value
+
+    @field_validator("control_rate_hz")
+    @classmethod
+    def _whole_physics_steps(cls, value: float | None) -> float | None:
+        if value is not None and abs(1000.0 / value - round(1000.0 / value)) > 1e-9:
+            raise ValueError(f"1000 / {value} Hz is not a whole number of 1 kHz physics steps")
         return value

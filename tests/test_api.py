@@ -10,8 +10,8 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from server.app import create_app
 from server.settings import Settings
+from tests.serving import admin_client, app_settings, samples
 
 MOVE = {
     "program": {
@@ -23,10 +23,7 @@ MOVE = {
 
 @pytest.fixture(scope="module")
 def client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[TestClient]:
-    settings = Settings(
-        data_dir=tmp_path_factory.mktemp("data"), robot="ur5", realtime_factor=10.0, viewer=False
-    )
-    with TestClient(create_app(settings)) as c:
+    with admin_client(app_settings(tmp_path_factory.mktemp("data"))) as c:
         yield c
 
 
@@ -65,7 +62,7 @@ def test_a_run_is_created_and_finishes(client: TestClient) -> None:
 
 def test_stream_delivers_joint_pose_and_wrench_frames(client: TestClient) -> None:
     with client.websocket_connect("/api/v1/stream?rate=50") as ws:
-        frames = [ws.receive_json() for _ in range(5)]
+        frames = samples(ws, 5)
     seqs = [f["seq"] for f in frames]
     assert seqs == sorted(seqs) and len(set(seqs)) == 5
     frame = frames[-1]
@@ -79,7 +76,7 @@ def test_stream_frames_follow_a_running_program(client: TestClient) -> None:
     elsewhere = {"program": {"target": {"position": [0.40, -0.15, 0.30], "rpy": [3.14159, 0, 0]}}}
     run_id = client.post("/api/v1/runs", json=elsewhere).json()["id"]  # away from where it is
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
-        frames = [ws.receive_json() for _ in range(10)]
+        frames = samples(ws, 10)
     running = [f for f in frames if f["run"] == {"id": run_id, "status": "running"}]
     # the solve report shows how well each constraint is met (from the run's first solve on)
     solved = [f for f in running if f["constraints"]]
@@ -164,9 +161,7 @@ def test_openapi_and_workbench_page_are_served(client: TestClient) -> None:
     assert client.get("/web/app.js").status_code == 200
 
 
-def test_settings_come_from_the_environment(
-    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
-) -> None:
+def app_settings_come_from_the_environment(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     monkeypatch.setenv("TASKBENCH_PORT", "9123")
     monkeypatch.setenv("TASKBENCH_DATA_DIR", str(tmp_path))
     monkeypatch.setenv("TASKBENCH_ROBOT", "panda")
@@ -197,7 +192,7 @@ def test_the_stream_shows_the_monitors_of_a_running_program(client: TestClient) 
     program = {"kind": "program", "name": "wait", "skills": [wait], "root": {"skill": "wait"}}
     run_id = client.post("/api/v1/runs", json={"program": program}).json()["id"]
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
-        frames = [ws.receive_json() for _ in range(10)]
+        frames = samples(ws, 10)
     ours = [f for f in frames if f["run"] and f["run"]["id"] == run_id]
     values = [m["value"] for f in ours for m in f["monitors"] if m["value"] is not None]
     assert len(values) >= 2 and values == sorted(values)  # the elapsed time, rising
@@ -262,7 +257,7 @@ def test_the_stream_shows_the_force_band_of_a_pressing_program(client: TestClien
     program = {"kind": "program", "name": "press", "skills": [press], "root": {"skill": "press"}}
     run_id = client.post("/api/v1/runs", json={"program": program}).json()["id"]
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
-        frames = [ws.receive_json() for _ in range(20)]
+        frames = samples(ws, 20)
     bands = [b for f in frames if f["run"] and f["run"]["id"] == run_id for b in f["bands"]]
     assert bands and bands[-1]["path"] == "program.root.children[0]"
     band = bands[-1]

@@ -15,6 +15,8 @@ from pathlib import Path
 import pytest
 import websockets.sync.client
 
+from tests.serving import ADMIN, ADMIN_TOKEN
+
 TASKBENCH = [sys.executable, "-m", "server.cli"]
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -27,7 +29,8 @@ def free_port() -> int:
 
 
 def get(url: str, data: bytes | None = None) -> tuple[int, str]:
-    request = urllib.request.Request(url, data=data, headers={"content-type": "application/json"})
+    headers = {"content-type": "application/json", **ADMIN}
+    request = urllib.request.Request(url, data=data, headers=headers)
     with urllib.request.urlopen(request, timeout=5) as response:
         return response.status, response.read().decode()
 
@@ -35,7 +38,8 @@ def get(url: str, data: bytes | None = None) -> tuple[int, str]:
 @pytest.fixture(scope="module")
 def served(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[int, int]]:
     api, viewer = free_port(), free_port()
-    env = dict(os.environ, TASKBENCH_DATA_DIR=str(tmp_path_factory.mktemp("data")))
+    env = dict(os.environ, TASKBENCH_DATA_DIR=str(tmp_path_factory.mktemp("data")),
+               TASKBENCH_ADMIN_TOKEN=ADMIN_TOKEN)  # fmt: skip
     process = subprocess.Popen(
         [*TASKBENCH, "serve", "--port", str(api), "--viser-port", str(viewer),
          "--realtime-factor", "4"],
@@ -74,7 +78,8 @@ def test_a_rest_run_completes_while_the_websocket_streams(served: tuple[int, int
     assert code == 201
     run_id = json.loads(text)["id"]
     frames = []
-    with websockets.sync.client.connect(f"ws://127.0.0.1:{api}/api/v1/stream?rate=30") as ws:
+    url = f"ws://127.0.0.1:{api}/api/v1/stream?rate=30&topics=joints,tool"
+    with websockets.sync.client.connect(url, subprotocols=["bearer", ADMIN_TOKEN]) as ws:  # type: ignore[list-item]
         deadline = time.monotonic() + 30.0
         while time.monotonic() < deadline:
             frames.append(json.loads(ws.recv(timeout=5)))

@@ -4,8 +4,31 @@ const api = (path) => `/api/v1${path}`;
 const $ = (id) => document.getElementById(id);
 let currentRun = null;
 
+// The login address (http://host:port/?token=...) hands the page its API token; it is kept
+// in this browser's local storage and removed from the address bar.
+const TOKEN_KEY = "taskbench-token";
+(() => {
+  const url = new URL(window.location.href);
+  const given = url.searchParams.get("token");
+  if (given) {
+    localStorage.setItem(TOKEN_KEY, given);
+    url.searchParams.delete("token");
+    history.replaceState(null, "", url.toString());
+  }
+})();
+const token = () => localStorage.getItem(TOKEN_KEY) || "";
+
+async function fetchApi(path, options = {}) {
+  const headers = { ...(options.headers || {}), Authorization: `Bearer ${token()}` };
+  const response = await fetch(api(path), { ...options, headers });
+  if (response.status === 401) {
+    $("form-error").textContent = "not logged in: open the login address taskbench serve printed";
+  }
+  return response;
+}
+
 async function loadStatus() {
-  const status = await (await fetch(api("/status"))).json();
+  const status = await (await fetchApi("/status")).json();
   $("robot").textContent = `${status.robot_name} · ${status.control_rate_hz} Hz`;
   if (status.viewer_url) {
     const url = new URL(status.viewer_url);
@@ -43,7 +66,7 @@ $("move").addEventListener("submit", async (event) => {
       max_speed: num("max_speed"),
     },
   };
-  const response = await fetch(api("/runs"), {
+  const response = await fetchApi("/runs", {
     method: "POST",
     headers: { "Content-Type": "application/json" },
     body: JSON.stringify(body),
@@ -62,7 +85,7 @@ $("move").addEventListener("submit", async (event) => {
 
 async function pollRun() {
   if (currentRun) {
-    const run = await (await fetch(api(`/runs/${currentRun}`))).json();
+    const run = await (await fetchApi(`/runs/${currentRun}`)).json();
     $("run-status").textContent = run.reason ? `${run.status}: ${run.reason}` : run.status;
     if (["succeeded", "failed", "stopped"].includes(run.status)) currentRun = null;
   }
@@ -71,10 +94,12 @@ async function pollRun() {
 
 function connect() {
   const scheme = window.location.protocol === "https:" ? "wss" : "ws";
-  const ws = new WebSocket(`${scheme}://${window.location.host}${api("/stream")}?rate=20`);
+  const url = `${scheme}://${window.location.host}${api("/stream")}?rate=20&topics=tool,wrench`;
+  const ws = new WebSocket(url, ["bearer", token()]);
   const fmt = (v) => v.map((x) => x.toFixed(3)).join("  ");
   ws.onmessage = (msg) => {
     const f = JSON.parse(msg.data);
+    if (f.type !== "sample") return;
     $("clock").textContent = `t = ${f.t.toFixed(2)} s`;
     $("tcp").textContent = fmt(f.tcp.position);
     $("force").textContent = fmt(f.wrench.slice(0, 3));

@@ -17,6 +17,7 @@ import time
 import uuid
 from collections import deque
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
@@ -200,6 +201,23 @@ class Runtime:
         if active is None or not isinstance(active.skill, ProgramExecutor):
             return []
         return active.skill.monitor_values()
+
+    def active_events(self) -> tuple[str, list[dict[str, Any]], list[dict[str, Any]]] | None:
+        """Id of the active run, its program's events so far ({t, path, event}) and its PPC
+        safeguard activations, in order (copies; safe from any thread)."""
+        active = self._active
+        if active is None:
+            return None
+        skill = active.skill
+        if not isinstance(skill, ProgramExecutor):
+            return active.record.id, [], []
+        events = [{"t": e.t, "path": e.path, "event": e.event} for e in list(skill.events)]
+        return active.record.id, events, list(skill.force_events)
+
+    @property
+    def command_queue_depth(self) -> int:
+        """Commands submitted but not yet taken by the control tick (approximate)."""
+        return self._commands.qsize()
 
     def active_solve(self) -> tuple[str, Resolution | None] | None:
         """Id and last resolution of the active run, read together (safe from any thread)."""

@@ -1,83 +1,88 @@
-"""Live WebSocket stream of the cell's state at a decimated rate."""
+"""Live WebSocket stream of the cell's state and events, per client topics and rate."""
 
 from __future__ import annotations
 
 import asyncio
-import json
-import math
-from collections.abc import Sequence
+import contextlib
 from typing import Annotated
 
 from fastapi import APIRouter, Query, WebSocket, WebSocketDisconnect
+from starlette.exceptions import WebSocketException
 
-from controlcore.itasc.solver import SolveReport
-from controlcore.robots.kinematics import quat_wxyz
-from controlcore.runtime.telemetry import Sample
+from server.auth import WS_POLICY_VIOLATION, ws_subprotocol
+from server.broadcast import Broadcaster, Client
+from server.frames import TOPICS, stamped
 from server.services import Services
 
 router = APIRouter(tags=["stream"])
 
+WS_TRY_AGAIN_LATER = 1013  # close code for a client dropped for being too slow
 
-def frame(
-    sample: Sample,
-    run_id: str | None,
-    run_status: str | None,
-    report: SolveReport | None,
-    monitors: list[tuple[str, str, float]],
-    bands: Sequence[tuple[str, dict[str, float | int]]] = (),
-) -> str:
-    return json.dumps(
-        {
-            "type": "sample",
-            "seq": sample.seq,
-            "t": sample.t,
-            "q": sample.q.tolist(),
-            "qd": sample.qd.tolist(),
-            "tcp": {
-                "position": sample.tcp_position.tolist(),
-                "quat_wxyz": quat_wxyz(sample.tcp_rotation).tolist(),
-            },
-            "wrench": sample.wrench.tolist(),
-            "limit_scale": sample.limit_scale,
-            "damping": sample.damping,
-            "constraints": [
-                {"name": t.name, "level": t.level, "residual": t.residual}
-                for t in (report.tasks if report is not None else ())
-            ],
-            "run": None if run_id is None else {"id": run_id, "status": run_status},
-            "bands": [{"path": path, **band} for path, band in bands],
-            "monitors": [
-                {"path": path, "event": event, "value": value if math.isfinite(value) else None}
-                for path, event, value in monitors
-            ],
-        }
-    )
+
+def parse_topics(value: str | None) -> frozenset[str]:
+    """``joints,tool`` -> the topic set; all topics when absent. Raises WebSocketException
+    (close 1008) naming an unknown topic."""
+    if value is None or not value.strip():
+        return frozenset(TOPICS)
+    topics = [t.strip() for t in value.split(",") if t.strip()]
+    for topic in topics:
+        if topic not in TOPICS:
+            reason = f"unknown topic {topic!r}; known: {', '.join(TOPICS)}"
+            raise WebSocketException(WS_POLICY_VIOLATION, reason[:120])
+    return frozenset(topics)
 
 
 @router.websocket("/stream")
 async def stream(
     websocket: WebSocket,
-    rate: Annotated[float | None, Query(gt=0.0, le=200.0, description="frames per second")] = None,
+    rate: Annotated[
+        float | None, Query(gt=0.0, le=200.0, description="sample frames per second")
+    ] = None,
+    topics: Annotated[
+        str | None, Query(description=f"comma-separated, of {', '.join(TOPICS)}; default all")
+    ] = None,
 ) -> None:
-    """Sends one JSON frame per period with joints, tool pose and wrench. A slow client only
-    delays its own frames; the control loop never waits for it."""
+    """Sample frames at ``rate`` with the requested topics, plus each event and hub message
+    once. A client that cannot keep up misses sample frames (the newest is sent) and is closed
+    with 1013 when it stops taking frames; the control loop never waits for it."""
     services: Services = websocket.app.state.services
-    period = 1.0 / (rate or services.settings.stream_rate_hz)
-    runtime = services.runtime
-    await websocket.accept()
-    last_seq = -1
+    wanted = parse_topics(topics)
+    broadcaster: Broadcaster = services.broadcaster
+    await websocket.accept(subprotocol=ws_subprotocol(websocket))
+    client = broadcaster.register(wanted, rate or services.settings.stream_rate_hz)
+    timeout = services.settings.stream_send_timeout_s
+    sender = asyncio.create_task(_send(websocket, client, timeout))
+    receiver = asyncio.create_task(_receive(websocket))
     try:
+        await asyncio.wait({sender, receiver}, return_when=asyncio.FIRST_COMPLETED)
+    finally:
+        broadcaster.unregister(client)
+        for task in (sender, receiver):
+            task.cancel()
+        with contextlib.suppress(asyncio.CancelledError, Exception):
+            await asyncio.gather(sender, receiver)
+    if client.dropped is not None:
+        with contextlib.suppress(Exception):
+            await asyncio.wait_for(websocket.close(WS_TRY_AGAIN_LATER, client.dropped), 1.0)
+
+
+async def _send(websocket: WebSocket, client: Client, timeout: float) -> None:
+    while client.dropped is None:
+        await client.wake.wait()
+        client.wake.clear()
+        while client.dropped is None and (encoded := client.take()) is not None:
+            try:
+                await asyncio.wait_for(websocket.send_text(stamped(encoded)), timeout)
+            except TimeoutError:
+                client.drop(f"did not take a frame within {timeout:g} s")
+                return
+            client.sent += 1
+
+
+async def _receive(websocket: WebSocket) -> None:
+    """Notices the client leaving (messages from it are ignored)."""
+    with contextlib.suppress(WebSocketDisconnect):
         while True:
-            sample = runtime.telemetry.latest()
-            if sample is not None and sample.seq != last_seq:
-                last_seq = sample.seq
-                solve = runtime.active_solve()  # run id and its own last solve, together
-                run_id = solve[0] if solve is not None else None
-                status = runtime.run(run_id).status.value if run_id is not None else None
-                resolution = solve[1] if solve is not None else None
-                report = resolution.report if resolution is not None else None
-                monitors, bands = runtime.active_monitors(), runtime.active_bands()
-                await websocket.send_text(frame(sample, run_id, status, report, monitors, bands))
-            await asyncio.sleep(period)
-    except WebSocketDisconnect:
-        return
+            message = await websocket.receive()
+            if message["type"] == "websocket.disconnect":
+                return
