@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import logging
 import sys
 from pathlib import Path
 from typing import Any
@@ -38,6 +37,7 @@ def _serve(args: argparse.Namespace) -> int:
             "robot": args.robot,
             "realtime_factor": args.realtime_factor,
             "viewer": False if args.no_viewer else None,
+            "control_rate_hz": args.control_rate,
         }.items()
         if value is not None
     }
@@ -48,15 +48,56 @@ def _serve(args: argparse.Namespace) -> int:
             print(f"taskbench: {_location('setting', error['loc'])}: {error['msg']}",
                   file=sys.stderr)  # fmt: skip
         return 2
-    logging.basicConfig(
-        level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s"
-    )
+    from server.logs import configure_logging
+
+    configure_logging(settings.log_format)
     print(f"taskbench: workbench  http://{settings.host}:{settings.port}/", flush=True)
     print(f"taskbench: API docs   http://{settings.host}:{settings.port}/docs", flush=True)
     if settings.viewer:
         print(f"taskbench: 3D view    http://{settings.host}:{settings.viser_port}/", flush=True)
-    uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level="warning")
+    uvicorn.run(
+        create_app(settings), host=settings.host, port=settings.port, log_level="warning",
+        log_config=None,  # keep the handlers configure_logging installed
+    )  # fmt: skip
     return 0
+
+
+def _token_store(args: argparse.Namespace) -> Any:
+    from server.settings import Settings
+    from server.tokens import TokenStore
+
+    settings = Settings(**({"data_dir": args.data_dir} if args.data_dir else {}))
+    return TokenStore(settings.data_dir / "auth.db")
+
+
+def _token(args: argparse.Namespace) -> int:
+    """``token create|list|revoke`` on the data directory's token store (also while the
+    server runs: it reads the store on every request)."""
+    from server.tokens import TokenError
+
+    store = _token_store(args)
+    try:
+        if args.action == "create":
+            info, secret = store.create(args.name, args.role)
+            print(f"created token {info.name!r} ({info.role.value}); it is shown only once:")
+            print(secret)
+        elif args.action == "list":
+            for t in store.list():
+                used = "never" if t.last_used is None else _when(t.last_used)
+                print(f"{t.name:24s} {t.role.value:9s} created {_when(t.created)}  used {used}")
+        else:
+            store.revoke(args.name)
+            print(f"revoked token {args.name!r}")
+    except (TokenError, KeyError) as exc:
+        print(f"taskbench: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+def _when(seconds: float) -> str:
+    import time
+
+    return time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(seconds))
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -115,6 +156,24 @@ def _robots(_: argparse.Namespace) -> int:
     return 0
 
 
+def _add_token_parser(sub: Any) -> None:
+    from server.tokens import Role
+
+    token = sub.add_parser("token", help="create, list and revoke API tokens")
+    where = argparse.ArgumentParser(add_help=False)
+    where.add_argument("--data-dir", help="data directory (TASKBENCH_DATA_DIR)")
+    actions = token.add_subparsers(dest="action", required=True)
+    create = actions.add_parser(
+        "create", parents=[where], help="create a token and print its secret once"
+    )
+    create.add_argument("--name", required=True, help="unique name, e.g. the client's")
+    create.add_argument("--role", required=True, choices=[r.value for r in Role])
+    actions.add_parser("list", parents=[where], help="list the tokens (names, roles, last use)")
+    revoke = actions.add_parser("revoke", parents=[where], help="revoke a token at once")
+    revoke.add_argument("name")
+    token.set_defaults(func=_token)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="taskbench", description="Task-space robot control workbench."
@@ -132,6 +191,11 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--robot", help=f"robot profile: {', '.join(available_profiles())}")
     serve.add_argument("--realtime-factor", type=float, help="simulated s per wall s (1)")
     serve.add_argument("--no-viewer", action="store_true", help="do not start the 3D view")
+    serve.add_argument(
+        "--control-rate",
+        type=float,
+        help="control loop rate [Hz] instead of the profile's (1000 / rate whole)",
+    )
     serve.set_defaults(func=_serve)
     run = sub.add_parser("run", help="run a program file headless, as fast as possible")
     run.add_argument("program", help="YAML or JSON program file")
@@ -140,6 +204,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.set_defaults(func=_run)
     robots = sub.add_parser("robots", help="list the robot profiles")
     robots.set_defaults(func=_robots)
+    _add_token_parser(sub)
     return parser
 
 

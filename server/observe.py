@@ -9,13 +9,27 @@ from __future__ import annotations
 
 import logging
 import time
+from typing import Any
 
-from starlette.routing import BaseRoute
+from fastapi.routing import iter_route_contexts
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from server.metrics import Metrics
 
 access = logging.getLogger("taskbench.access")
+
+
+def route_template(app: Any, route: object) -> str:
+    """The full path template of ``route`` (what the router put in ``scope["route"]``; the
+    route object of an included router knows only its own part of the path)."""
+    templates: dict[int, str] | None = getattr(app.state, "route_templates", None)
+    if templates is None:
+        templates = {
+            id(c.original_route): c.path_format or c.path or "unmatched"
+            for c in iter_route_contexts(app.routes)
+        }
+        app.state.route_templates = templates
+    return templates.get(id(route), "unmatched") if route is not None else "unmatched"
 
 
 class RequestObserver:
@@ -40,12 +54,7 @@ class RequestObserver:
             await self.app(scope, receive, observed_send)
         finally:
             duration = time.perf_counter() - started
-            route = scope.get("route")
-            template = (
-                route.path
-                if isinstance(route, BaseRoute) and hasattr(route, "path")
-                else ("unmatched")
-            )
+            template = route_template(scope["app"], scope.get("route"))
             method = scope["method"]
             metrics: Metrics | None = getattr(scope["app"].state, "metrics", None)
             if metrics is not None:
