@@ -93,6 +93,7 @@ class Broadcaster:
         self._ids = itertools.count(1)
         self._changed = asyncio.Event()
         self._hub_seq = hub.last_seq
+        self._watching = False  # whether the last tick polled the event watcher
 
     def register(self, topics: frozenset[str], rate: float) -> Client:
         client = Client(next(self._ids), topics, 1.0 / rate, self.backlog)
@@ -136,7 +137,11 @@ class Broadcaster:
 
     def produce(self, now: float) -> None:
         clients = [c for c in self.clients if c.dropped is None]
-        if any("events" in c.topics for c in clients):
+        watching = any("events" in c.topics for c in clients)
+        if watching and not self._watching:
+            self.watcher.reset()
+        self._watching = watching
+        if watching:
             self.watcher.poll()
         messages = self.hub.since(self._hub_seq)
         if messages:

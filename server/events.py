@@ -35,18 +35,19 @@ class EventWatcher:
         self._last_scan = -float("inf")
         self._errors = loop.errors
 
+    def reset(self) -> None:
+        """Forget what was seen: the next poll starts afresh (after nobody watched a while)."""
+        self._primed = False
+        self._status, self._emitted = {}, {}
+
     def poll(self) -> None:
         active = self.runtime.active_events()
-        if not self._primed:  # what happened before anyone watched is not news
+        if not self._primed:  # runs that ended before anyone watched are not news
             self._primed = True
             records = self.runtime.runs()
-            self._status = {r.id: r.status for r in records}
-            self._emitted = {r.id: (len(r.events), len(r.force_events)) for r in records}
-            if active is not None:
+            self._status = {r.id: r.status for r in records if r.status.final}
+            if active is not None:  # nor are the active run's past events
                 self._emitted[active[0]] = (len(active[1]), len(active[2]))
-            self._active = active[0] if active is not None else None
-            self._last_scan = time.monotonic()
-            return
         if active is not None:
             run_id = active[0]
             if self._status.get(run_id, RunStatus.QUEUED) is RunStatus.QUEUED:

@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Any
 
 from fastapi.testclient import TestClient
+from starlette.websockets import WebSocketDisconnect
 
 from server.app import create_app
 from server.settings import Settings
@@ -41,3 +42,15 @@ def samples(ws: Any, n: int) -> list[dict[str, Any]]:
         if frame["type"] == "sample":
             frames.append(frame)
     return frames
+
+
+def close_code(
+    client: TestClient, path: str, headers: dict[str, str] | None = None
+) -> WebSocketDisconnect:
+    """How the server closed a WebSocket it refused (``code``, ``reason``)."""
+    try:
+        with client.websocket_connect(path, headers=headers) as ws:
+            ws.receive_json()
+    except WebSocketDisconnect as exc:
+        return exc
+    raise AssertionError(f"{path} accepted the connection")

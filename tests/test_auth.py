@@ -9,12 +9,11 @@ from pathlib import Path
 import pytest
 from fastapi.routing import APIRoute, APIWebSocketRoute, iter_route_contexts
 from fastapi.testclient import TestClient
-from starlette.websockets import WebSocketDisconnect
 
 from server.app import create_app, open_tokens
 from server.auth import POLICY, PROTECTED, required_role
 from server.tokens import Role, TokenStore
-from tests.serving import ADMIN, admin_client, app_settings, bearer
+from tests.serving import ADMIN, admin_client, app_settings, bearer, close_code
 
 MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 
@@ -39,7 +38,7 @@ def concrete(path: str) -> str:
 
 def api_routes(client: TestClient) -> list[tuple[str, str]]:
     """(method, path template) of every HTTP route the policy applies to."""
-    routes = []
+    routes: list[tuple[str, str]] = []
     for context in iter_route_contexts(client.app.routes):  # type: ignore[attr-defined]
         path = context.path or ""
         if isinstance(context.original_route, APIRoute) and path.startswith(PROTECTED):
@@ -49,17 +48,7 @@ def api_routes(client: TestClient) -> list[tuple[str, str]]:
 
 def websocket_routes(client: TestClient) -> list[str]:
     contexts = iter_route_contexts(client.app.routes)  # type: ignore[attr-defined]
-    return [c.path for c in contexts if isinstance(c.original_route, APIWebSocketRoute)]
-
-
-def close_code(client: TestClient, path: str, headers: dict[str, str]) -> int:
-    """The close code of a WebSocket the server refuses."""
-    try:
-        with client.websocket_connect(path, headers=headers) as ws:
-            ws.receive_json()
-    except WebSocketDisconnect as exc:
-        return exc.code
-    raise AssertionError(f"{path} accepted the connection")
+    return [c.path or "" for c in contexts if isinstance(c.original_route, APIWebSocketRoute)]
 
 
 def test_the_matrix_sees_every_kind_of_route(client: TestClient) -> None:
@@ -81,16 +70,15 @@ def test_every_mutating_route_refuses_anonymous_and_viewer(
         assert anonymous.headers["www-authenticate"] == "Bearer"
         viewer = client.request(method, path, headers=bearer(tokens[Role.VIEWER]))
         assert viewer.status_code == 403, (method, template, viewer.text)
-        assert (
-            repr(required_role(method, template[len("/api/v1") :]).value) in viewer.json()["detail"]
-        )  # type: ignore[union-attr]
+        needed = required_role(method, template.removeprefix("/api/v1"))
+        assert needed is not None and repr(needed.value) in viewer.json()["detail"]
 
 
 def test_every_route_admits_its_role_and_refuses_the_one_below(
     client: TestClient, tokens: dict[Role, str]
 ) -> None:
     for method, template in api_routes(client):
-        relative = template[len("/api/v1") :] if template.startswith("/api/v1") else template
+        relative = template.removeprefix("/api/v1")
         needed = required_role(method, relative)
         path = concrete(template)
         if needed is None:  # open: no token needed
@@ -141,7 +129,7 @@ def test_websockets_are_refused_without_a_valid_token(
     assert "/api/v1/stream" in ws_routes
     for path in ws_routes:
         for headers in ({"Authorization": ""}, bearer("wrong")):
-            assert close_code(client, path, headers) == 1008
+            assert close_code(client, path, headers).code == 1008
     viewer = tokens[Role.VIEWER]
     with client.websocket_connect(
         f"/api/v1/stream?token={viewer}", headers={"Authorization": ""}
@@ -157,7 +145,7 @@ def test_websockets_are_refused_without_a_valid_token(
 def test_a_websocket_from_a_foreign_page_is_refused(
     client: TestClient, tokens: dict[Role, str]
 ) -> None:
-    assert close_code(client, "/api/v1/stream", {"origin": "http://evil.example"}) == 1008
+    assert close_code(client, "/api/v1/stream", {"origin": "http://evil.example"}).code == 1008
 
 
 def test_token_lifecycle_over_the_api(client: TestClient) -> None:

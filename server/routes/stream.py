@@ -48,8 +48,12 @@ async def stream(
     services: Services = websocket.app.state.services
     wanted = parse_topics(topics)
     broadcaster: Broadcaster = services.broadcaster
-    await websocket.accept(subprotocol=ws_subprotocol(websocket))
     client = broadcaster.register(wanted, rate or services.settings.stream_rate_hz)
+    try:
+        await websocket.accept(subprotocol=ws_subprotocol(websocket))
+    except BaseException:
+        broadcaster.unregister(client)
+        raise
     timeout = services.settings.stream_send_timeout_s
     sender = asyncio.create_task(_send(websocket, client, timeout))
     receiver = asyncio.create_task(_receive(websocket))
