@@ -44,12 +44,12 @@ def samples(ws: Any, n: int) -> list[dict[str, Any]]:
     return frames
 
 
-def close_code(
+def refusal(
     client: TestClient, path: str, headers: dict[str, str] | None = None
 ) -> WebSocketDisconnect:
     """How the server closed a WebSocket it refused (``code``, ``reason``)."""
     try:
-        with client.websocket_connect(path, headers=headers) as ws:
+        with client.websocket_connect(path, headers=headers or {}) as ws:
             ws.receive_json()
     except WebSocketDisconnect as exc:
         return exc

@@ -13,7 +13,7 @@ from fastapi.testclient import TestClient
 from server.app import create_app, open_tokens
 from server.auth import POLICY, PROTECTED, required_role
 from server.tokens import Role, TokenStore
-from tests.serving import ADMIN, admin_client, app_settings, bearer, close_code
+from tests.serving import ADMIN, admin_client, app_settings, bearer, refusal
 
 MUTATING = {"POST", "PUT", "PATCH", "DELETE"}
 
@@ -129,7 +129,7 @@ def test_websockets_are_refused_without_a_valid_token(
     assert "/api/v1/stream" in ws_routes
     for path in ws_routes:
         for headers in ({"Authorization": ""}, bearer("wrong")):
-            assert close_code(client, path, headers).code == 1008
+            assert refusal(client, path, headers).code == 1008
     viewer = tokens[Role.VIEWER]
     with client.websocket_connect(
         f"/api/v1/stream?token={viewer}", headers={"Authorization": ""}
@@ -145,7 +145,7 @@ def test_websockets_are_refused_without_a_valid_token(
 def test_a_websocket_from_a_foreign_page_is_refused(
     client: TestClient, tokens: dict[Role, str]
 ) -> None:
-    assert close_code(client, "/api/v1/stream", {"origin": "http://evil.example"}).code == 1008
+    assert refusal(client, "/api/v1/stream", {"origin": "http://evil.example"}).code == 1008
 
 
 def test_token_lifecycle_over_the_api(client: TestClient) -> None:

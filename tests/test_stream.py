@@ -16,7 +16,7 @@ from controlcore.errors import UnknownNameError
 from server.frames import TOPICS
 from server.hub import Hub
 from server.services import Services
-from tests.serving import admin_client, app_settings, close_code, samples
+from tests.serving import admin_client, app_settings, refusal, samples
 
 PRESS = {"kind": "program", "name": "approach", "root": {"skill": "move_into_contact",
          "values": {"direction": "-z", "contact_force": 2.0}}}  # fmt: skip
@@ -47,7 +47,7 @@ def test_a_topic_subset_carries_only_its_fields(client: TestClient) -> None:
 
 
 def test_an_unknown_topic_is_refused_by_name(client: TestClient) -> None:
-    refused = close_code(client, "/api/v1/stream?topics=joints,torques")
+    refused = refusal(client, "/api/v1/stream?topics=joints,torques")
     assert refused.code == 1008
     assert "'torques'" in refused.reason and "joints" in refused.reason
 
