@@ -1,4 +1,5 @@
 # taskbench workbench image: docker build -f docker/Dockerfile -t taskbench .
+# Run it with docker/compose.yaml (data volume, ports, TASKBENCH_ADMIN_TOKEN, health check).
 FROM python:3.11-slim AS build
 WORKDIR /src
 COPY pyproject.toml constraints.txt README.md ./
@@ -17,7 +18,8 @@ ENV PATH=/opt/taskbench/bin:$PATH \
     TASKBENCH_HOST=0.0.0.0 \
     TASKBENCH_DATA_DIR=/data \
     TASKBENCH_WEB_DIR=/opt/taskbench/web \
-    NUMBA_CACHE_DIR=/data/numba-cache
+    NUMBA_CACHE_DIR=/data/numba-cache \
+    TASKBENCH_LOG_FORMAT=json
 RUN mkdir /data && chown taskbench /data
 USER taskbench
 VOLUME /data

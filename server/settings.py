@@ -73,6 +73,15 @@ class Settings(BaseSettings):
             raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
         return value
 
+    @field_validator("admin_token")
+    @classmethod
+    def _long_enough(cls, value: SecretStr | None) -> SecretStr | None:
+        if value is None or not value.get_secret_value().strip():
+            return None  # unset, or set to "" (as compose passes an unset variable)
+        if len(value.get_secret_value()) < 16:
+            raise ValueError("admin_token must be at least 16 characters")
+        return value
+
     @field_validator("control_rate_hz")
     @classmethod
     def _whole_physics_steps(cls, value: float | None) -> float | None:
