@@ -56,3 +56,14 @@ def test_force_transfer_reports_every_cell_in_its_format(tmp_path: Path) -> None
     assert all(r["overshoot_n"] <= 3.0 for r in ppc)  # never more than D above the target
     summary = result["summary"]
     assert isinstance(summary, dict) and set(summary) == {"ppc", "impedance"}
+
+
+def test_loop_under_load_reports_loop_timing_and_stream_latency(tmp_path: Path) -> None:
+    result = run("loop_under_load.py", "--seconds", "1.5", "--clients", "2", "--rps", "20",
+                 tmp=tmp_path)  # fmt: skip
+    assert {"rate_hz", "p99_period_error_ms", "overruns", "ws_latency_p95_ms"} <= set(result)
+    assert result["rate_hz"] == 500.0
+    details = result["details"]
+    assert isinstance(details, dict)
+    assert details["ticks"] > 100 and details["ws_frames"] > 10  # the loop ran, frames arrived
+    assert details["rest_requests"] > 10 and details["rest_errors"] == 0

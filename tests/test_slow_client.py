@@ -6,17 +6,16 @@ from __future__ import annotations
 import base64
 import os
 import socket
-import threading
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
 
 import pytest
-import uvicorn
 
 from server.app import create_app
 from server.metrics import Metrics
 from server.services import Services
+from server.threaded import serve_in_thread
 from tests.serving import ADMIN_TOKEN, app_settings
 
 
@@ -35,24 +34,9 @@ def live(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Live]:
         stream_send_timeout_s=3.0,
     )  # fmt: skip
     app = create_app(settings)
-    listener = socket.socket()
-    # connections inherit the listener's send buffer: a small one (no autotuning to megabytes)
-    # fills after about a second of frames, as a slow link would
-    listener.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, 16384)
-    listener.bind(("127.0.0.1", 0))
-    port = listener.getsockname()[1]
-    server = uvicorn.Server(uvicorn.Config(app, log_level="warning"))
-    thread = threading.Thread(target=server.run, kwargs={"sockets": [listener]}, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 60.0
-    while not server.started:
-        assert time.monotonic() < deadline and thread.is_alive(), "uvicorn did not start"
-        time.sleep(0.05)
-    try:
+    # a small send buffer fills after about a second of frames, as a slow link would
+    with serve_in_thread(app, send_buffer=16384) as port:
         yield Live(port, app.state.services, app.state.metrics)
-    finally:
-        server.should_exit = True
-        thread.join(10.0)
 
 
 @dataclass(frozen=True)
