@@ -6,9 +6,10 @@ streams (every topic, ``--ws-rate`` frames/s each) and sends ``--rps`` REST requ
 second (status, run list, metrics) for ``--seconds``, after as long a stretch without load
 for comparison (the machine may be shared). Reported: the loop's period error
 |period - target| (p50, p99, max) and overruns, from every period the loop measured; the
-stream latency from sample to receipt, p50 / p95 / max. A sample's wall-clock time is
-t + c, with c the running minimum of (sent_at - t) over the last second of frames (the
-paced loop keeps c constant except after an overrun).
+stream latency from the start of the tick that made a sample to the frame's receipt, p50 /
+p95 / max: the server records the wall-clock start of every tick by its sample number
+(``seq``), the client the receipt of every frame (both on this machine's clock), and the part
+after the frame's ``sent_at`` (socket and client) is given apart.
 
     python benchmarks/loop_under_load.py [--seconds 20] [--rate 500] [--json PATH]
 """
@@ -22,7 +23,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections import deque
 from pathlib import Path
 from typing import Any
 
@@ -41,7 +41,7 @@ def hold_program(seconds: float) -> dict[str, Any]:
 
 # --- the load (second process) ------------------------------------------------------------------
 async def ws_client(
-    url: str, token: str, until: float, frames: list[tuple[float, float, float]]
+    url: str, token: str, until: float, frames: list[tuple[int, float, float]]
 ) -> None:
     import websockets.asyncio.client
 
@@ -54,7 +54,7 @@ async def ws_client(
             received = time.time()
             frame = json.loads(raw)
             if frame["type"] == "sample":
-                frames.append((frame["t"], frame["sent_at"], received))
+                frames.append((frame["seq"], frame["sent_at"], received))
 
 
 async def rest_load(base: str, token: str, rps: float, until: float) -> dict[str, Any]:
@@ -92,7 +92,7 @@ async def rest_load(base: str, token: str, rps: float, until: float) -> dict[str
 async def load(args: argparse.Namespace) -> dict[str, Any]:
     until = time.time() + args.seconds
     url = f"ws://127.0.0.1:{args.port}/api/v1/stream?rate={args.ws_rate}"
-    streams: list[list[tuple[float, float, float]]] = [[] for _ in range(args.clients)]
+    streams: list[list[tuple[int, float, float]]] = [[] for _ in range(args.clients)]
     clients = [ws_client(url, args.token, until, frames) for frames in streams]
     rest = rest_load(f"http://127.0.0.1:{args.port}", args.token, args.rps, until)
     *_, rest_result = await asyncio.gather(*clients, rest)
@@ -100,18 +100,14 @@ async def load(args: argparse.Namespace) -> dict[str, Any]:
 
 
 # --- the server (this process) ------------------------------------------------------------------
-def latencies_ms(streams: list[list[list[float]]]) -> np.ndarray:
-    """Sample-to-receipt latency of every frame [ms] (see the module docstring)."""
-    frames = sorted((f for s in streams for f in s), key=lambda f: f[1])
-    window: deque[tuple[float, float]] = deque()  # (sent_at, sent_at - t)
-    out = []
-    for t, sent_at, received in frames:
-        window.append((sent_at, sent_at - t))
-        while window[0][0] < sent_at - 1.0:
-            window.popleft()
-        offset = min(w[1] for w in window)
-        out.append((received - (t + offset)) * 1e3)
-    return np.array(out)
+def latencies_ms(
+    streams: list[list[list[float]]], tick_wall: dict[int, float]
+) -> tuple[np.ndarray, np.ndarray]:
+    """Tick-to-receipt latency of every frame, and its part after ``sent_at`` [ms]."""
+    frames = [f for s in streams for f in s if int(f[0]) in tick_wall]
+    total = [(received - tick_wall[int(seq)]) * 1e3 for seq, _, received in frames]
+    delivery = [(received - sent_at) * 1e3 for _, sent_at, received in frames]
+    return np.array(total), np.array(delivery)
 
 
 def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
@@ -140,7 +136,11 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
         time.sleep(1.0)  # the run has started
         observe = loop.on_period
 
-        def record(period: float) -> None:
+        telemetry = services.runtime.telemetry
+        tick_wall: dict[int, float] = {}
+
+        def record(period: float) -> None:  # called as a tick starts, before its step
+            tick_wall[telemetry.count + 1] = time.time()  # the sample number it will write
             periods.append(period)
             if observe is not None:
                 observe(period)
@@ -164,7 +164,7 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
     result = json.loads(child.stdout)
     error_ms = np.abs(np.array(periods) - loop.period) * 1e3
     idle_ms = np.abs(np.array(idle_periods) - loop.period) * 1e3
-    latency = latencies_ms(result["streams"])
+    latency, delivery = latencies_ms(result["streams"], tick_wall)
     rest = result["rest"]
     rest_ms = np.array(rest["latency_ms"]) if rest["latency_ms"] else np.zeros(1)
     return {
@@ -189,6 +189,8 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
         "ws_latency_p50_ms": float(np.percentile(latency, 50)),
         "ws_latency_p95_ms": float(np.percentile(latency, 95)),
         "ws_latency_max_ms": float(latency.max()),
+        "ws_delivery_p50_ms": float(np.percentile(delivery, 50)),
+        "ws_delivery_p95_ms": float(np.percentile(delivery, 95)),
         "rest_requests": rest["sent"],
         "rest_errors": rest["errors"],
         "rest_rps": rest["sent"] / args.seconds,
@@ -213,6 +215,8 @@ def print_table(r: dict[str, Any]) -> None:
         ("WebSocket", f"{r['ws_clients']} clients, {r['ws_frames']} frames"),
         ("stream latency p50 / p95 / max", f"{r['ws_latency_p50_ms']:.1f} / "
          f"{r['ws_latency_p95_ms']:.1f} / {r['ws_latency_max_ms']:.1f} ms"),
+        ("  of it after sent_at p50 / p95", f"{r['ws_delivery_p50_ms']:.1f} / "
+         f"{r['ws_delivery_p95_ms']:.1f} ms (socket and client)"),
         ("REST", f"{r['rest_rps']:.0f} requests/s, {r['rest_errors']} errors"),
         ("REST latency p50 / p99", f"{r['rest_latency_p50_ms']:.1f} / "
          f"{r['rest_latency_p99_ms']:.1f} ms"),
