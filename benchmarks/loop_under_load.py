@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import gc
 import json
 import subprocess
 import sys
@@ -120,10 +121,19 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
     token = "benchmark-admin-token-0123456789"
     settings = Settings(
         data_dir=Path(tempfile.mkdtemp()), robot=args.robot, control_rate_hz=args.rate,
-        viewer=False, admin_token=token, access_log=False,
+        viewer=False, admin_token=token, access_log=False, loop_priority=args.priority,
     )  # fmt: skip
     app = create_app(settings)
     periods: list[float] = []
+    gc_pauses: list[float] = []  # cyclic GC passes while measuring [s]; they hold the GIL
+    gc_started = [0.0]
+
+    def on_gc(phase: str, info: dict[str, int]) -> None:
+        if phase == "start":
+            gc_started[0] = time.perf_counter()
+        else:
+            gc_pauses.append(time.perf_counter() - gc_started[0])
+
     with serve_in_thread(app) as port:
         services = app.state.services
         loop = services.loop
@@ -146,11 +156,13 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
                 observe(period)
 
         loop.on_period = record
+        gc.callbacks.append(on_gc)
         overruns_before, cpu_before = loop.overruns, time.process_time()
         time.sleep(args.seconds)  # the same loop without load, for comparison
         idle_periods, periods = periods, []
         idle_overruns = loop.overruns - overruns_before
         idle_cpu = (time.process_time() - cpu_before) / args.seconds
+        idle_gc, gc_pauses = gc_pauses, []
         overruns_before, cpu_before = loop.overruns, time.process_time()
         child = subprocess.run(
             [sys.executable, __file__, "--load", "--port", str(port), "--token", token,
@@ -159,6 +171,7 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
             capture_output=True, text=True, check=True,
         )  # fmt: skip
         loop.on_period = observe
+        gc.callbacks.remove(on_gc)
         overruns = loop.overruns - overruns_before
         cpu = (time.process_time() - cpu_before) / args.seconds
     result = json.loads(child.stdout)
@@ -172,6 +185,7 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
         "robot": args.robot,
         "seconds": args.seconds,
         "switch_interval_ms": sys.getswitchinterval() * 1e3,
+        "loop_priority": args.priority,
         "ticks": len(periods),
         "p50_period_error_ms": float(np.percentile(error_ms, 50)),
         "p99_period_error_ms": float(np.percentile(error_ms, 99)),
@@ -183,6 +197,8 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
         "idle_max_period_error_ms": float(idle_ms.max()),
         "idle_overruns": idle_overruns,
         "server_cpu_pct": 100.0 * cpu,
+        "gc_max_pause_ms": 1e3 * max(gc_pauses, default=0.0),
+        "idle_gc_max_pause_ms": 1e3 * max(idle_gc, default=0.0),
         "idle_server_cpu_pct": 100.0 * idle_cpu,
         "ws_clients": args.clients,
         "ws_frames": int(latency.size),
@@ -203,6 +219,8 @@ def print_table(r: dict[str, Any]) -> None:
     rows = [
         ("control rate", f"{r['rate_hz']:.0f} Hz ({r['robot']}), {r['seconds']:.0f} s each"),
         ("GIL switch interval", f"{r['switch_interval_ms']:.2f} ms"),
+        ("control thread policy", "normal" if r["loop_priority"] is None
+         else f"SCHED_FIFO {r['loop_priority']}"),
         ("", "under load | without load (same process, before)"),
         ("ticks", f"{r['ticks']} | {r['idle_ticks']}"),
         ("period error p50 / p99 / max", f"{r['p50_period_error_ms']:.3f} / "
@@ -210,6 +228,8 @@ def print_table(r: dict[str, Any]) -> None:
          f"{r['idle_p50_period_error_ms']:.3f} / {r['idle_p99_period_error_ms']:.3f} / "
          f"{r['idle_max_period_error_ms']:.3f} ms"),
         ("overruns", f"{r['overruns']} | {r['idle_overruns']}"),
+        ("longest cyclic GC pass", f"{r['gc_max_pause_ms']:.1f} | "
+         f"{r['idle_gc_max_pause_ms']:.1f} ms"),
         ("server CPU (all its threads)", f"{r['server_cpu_pct']:.0f} % | "
          f"{r['idle_server_cpu_pct']:.0f} % of one core"),
         ("WebSocket", f"{r['ws_clients']} clients, {r['ws_frames']} frames"),
@@ -237,6 +257,9 @@ def main() -> None:
         "--switch-interval-ms",
         type=float,
         help="set the interpreter's GIL switch interval (default: Python's)",
+    )
+    parser.add_argument(
+        "--priority", type=int, help="SCHED_FIFO priority of the control thread (loop_priority)"
     )
     parser.add_argument("--json", type=Path, help="write the results to this file")
     parser.add_argument("--load", action="store_true", help=argparse.SUPPRESS)  # the child

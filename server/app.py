@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import gc
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
@@ -66,7 +67,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         app.state.tokens = open_tokens(settings)
         runtime = Runtime(cell_profile(settings))
-        loop = ControlLoop(runtime, settings.realtime_factor)
+        loop = ControlLoop(runtime, settings.realtime_factor, priority=settings.loop_priority)
         metrics = Metrics(loop.period)
         loop.on_period = metrics.loop_period.observe
         viewer = (
@@ -79,6 +80,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         services = Services(settings, runtime, loop, viewer, hub, broadcaster)
         metrics.watch(services)
         app.state.services, app.state.metrics = services, metrics
+        # what start-up built lives as long as the app: keep it out of the cyclic collector,
+        # whose full passes over it (hundreds of ms, holding the GIL) would stall the loop
+        gc.collect()
+        gc.freeze()
         loop.start()
         producer = asyncio.create_task(broadcaster.run(), name="taskbench-stream")
         if viewer is not None:
@@ -98,6 +103,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             loop.stop()
             if viewer is not None:
                 viewer.stop()
+            gc.unfreeze()
 
     app = FastAPI(
         title="taskbench",

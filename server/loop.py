@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import os
 import threading
 import time
 from collections import deque
@@ -46,14 +47,18 @@ class ControlLoop:
         realtime_factor: float = 1.0,
         window: int = 2000,
         on_period: Callable[[float], None] | None = None,
+        priority: int | None = None,
     ) -> None:
         """``on_period(seconds)`` is called from the loop thread with every measured period
-        (it must be quick: the metrics histogram)."""
+        (it must be quick: the metrics histogram). ``priority`` (1-99) runs the thread under
+        the real-time SCHED_FIFO policy (Linux, needs CAP_SYS_NICE), so other processes on a
+        busy machine cannot delay its wake-ups; without it the thread is an ordinary one."""
         if realtime_factor <= 0.0:
             raise ValueError(f"realtime_factor must be > 0, got {realtime_factor}")
         self.runtime = runtime
         self.period = runtime.dt / realtime_factor
         self.on_period = on_period
+        self.priority = priority
         self._periods: deque[float] = deque(maxlen=window)
         self._ticks_us: deque[float] = deque(maxlen=window)
         self._ticks = 0
@@ -103,7 +108,16 @@ class ControlLoop:
             errors=self._errors,
         )
 
+    def _set_priority(self) -> None:
+        if self.priority is None:
+            return
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(self.priority))
+        except (AttributeError, OSError) as exc:  # not Linux, or not permitted
+            log.warning("control thread keeps the normal scheduling policy: %s", exc)
+
     def _run(self) -> None:
+        self._set_priority()
         period = self.period
         next_deadline = time.perf_counter()
         last_start: float | None = None

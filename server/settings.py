@@ -47,6 +47,10 @@ class Settings(BaseSettings):
         None, gt=0.0, le=1000.0, description="run the control loop at this rate instead of the "
         "profile's (physics stays at 1 kHz, so 1000 / rate must be a whole number)"
     )  # fmt: skip
+    loop_priority: int | None = Field(
+        None, ge=1, le=99, description="real-time (SCHED_FIFO) priority of the control thread; "
+        "Linux, needs CAP_SYS_NICE (root or docker --cap-add SYS_NICE)"
+    )  # fmt: skip
     auth: bool = Field(True, description="require bearer tokens (off only for local development)")
     admin_token: SecretStr | None = Field(
         None, description="secret of the token 'admin' (else one is generated at first start)"
