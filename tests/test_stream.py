@@ -52,17 +52,17 @@ def test_an_unknown_topic_is_refused_by_name(client: TestClient) -> None:
     assert "'torques'" in refused.reason and "joints" in refused.reason
 
 
-def sim_steps(client: TestClient, rate: float, n: int = 6) -> float:
-    """Median simulated time between consecutive frames at ``rate`` frames per second."""
+def interval(client: TestClient, rate: float, n: int = 6) -> float:
+    """Median wall-clock time between consecutive frames at ``rate`` frames per second [s]."""
     with client.websocket_connect(f"/api/v1/stream?topics=joints&rate={rate}") as ws:
-        times = [f["t"] for f in samples(ws, n)]
+        times = [f["sent_at"] for f in samples(ws, n)]
     return statistics.median(b - a for a, b in itertools.pairwise(times))
 
 
 def test_each_client_gets_its_own_rate(client: TestClient) -> None:
-    # at a real-time factor of 10, 5 frames/s are 2 simulated seconds apart, 25 frames/s 0.4 s
-    slow, fast = sim_steps(client, 5.0), sim_steps(client, 25.0)
-    assert 3.0 < slow / fast < 8.0, (slow, fast)
+    with client.websocket_connect("/api/v1/stream?topics=joints&rate=5"):  # a slow neighbour
+        slow, fast = interval(client, 5.0), interval(client, 25.0)
+    assert 3.0 < slow / fast < 8.0, (slow, fast)  # 0.2 s and 0.04 s apart
 
 
 def test_run_events_arrive_once_each_in_order(client: TestClient) -> None:
