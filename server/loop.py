@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import logging
+import os
 import threading
 import time
 from collections import deque
+from collections.abc import Callable
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict
@@ -39,7 +41,18 @@ class ControlLoop:
     than bursting to catch up.
     """
 
-    def __init__(self, runtime: Runtime, realtime_factor: float = 1.0, window: int = 2000) -> None:
+    def __init__(
+        self,
+        runtime: Runtime,
+        realtime_factor: float = 1.0,
+        window: int = 2000,
+        on_period: Callable[[float], None] | None = None,
+        priority: int | None = None,
+    ) -> None:
+        """``on_period(seconds)`` is called from the loop thread with every measured period
+        (it must be quick: the metrics histogram). ``priority`` (1-99) runs the thread under
+        the real-time SCHED_FIFO policy (Linux, needs CAP_SYS_NICE), so other processes on a
+        busy machine cannot delay its wake-ups; without it the thread is an ordinary one."""
         if realtime_factor <= 0.0:
             raise ValueError(f"realtime_factor must be > 0, got {realtime_factor}")
         self.runtime = runtime
@@ -47,6 +60,8 @@ class ControlLoop:
         # paced like the robot itself: a stall of the loop is a stale command (the command
         # watchdog applies); faster than real time the simulated robot waits for the loop
         self.wall_clock = realtime_factor <= 1.0
+        self.on_period = on_period
+        self.priority = priority
         self._periods: deque[float] = deque(maxlen=window)
         self._ticks_us: deque[float] = deque(maxlen=window)
         self._ticks = 0
@@ -67,6 +82,18 @@ class ControlLoop:
     def running(self) -> bool:
         return self._thread.is_alive()
 
+    @property
+    def ticks(self) -> int:
+        return self._ticks
+
+    @property
+    def overruns(self) -> int:
+        return self._overruns
+
+    @property
+    def errors(self) -> int:
+        return self._errors
+
     def stats(self) -> LoopStats:
         periods = np.array(self._periods) * 1e3
         ticks = np.array(self._ticks_us)
@@ -84,7 +111,16 @@ class ControlLoop:
             errors=self._errors,
         )
 
+    def _set_priority(self) -> None:
+        if self.priority is None:
+            return
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(self.priority))
+        except (AttributeError, OSError) as exc:  # not Linux, or not permitted
+            log.warning("control thread keeps the normal scheduling policy: %s", exc)
+
     def _run(self) -> None:
+        self._set_priority()
         period = self.period
         next_deadline = time.perf_counter()
         last_start: float | None = None
@@ -100,6 +136,8 @@ class ControlLoop:
             if last_start is not None:
                 gap = now - last_start
                 self._periods.append(gap)
+                if self.on_period is not None:
+                    self.on_period(gap)
                 if gap > 2.0 * period and self.wall_clock:  # a robot ran on stale commands
                     self.runtime.report_stall(gap)
             last_start = now

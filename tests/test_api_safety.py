@@ -10,8 +10,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from server.app import create_app
-from server.settings import Settings
+from tests.serving import admin_client, app_settings
 
 SLOW_MOVE = {
     "program": {"kind": "move_to", "max_speed": 0.05,
@@ -21,10 +20,7 @@ SLOW_MOVE = {
 
 @pytest.fixture(scope="module")
 def client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[TestClient]:
-    settings = Settings(
-        data_dir=tmp_path_factory.mktemp("data"), robot="ur5", realtime_factor=5.0, viewer=False
-    )
-    with TestClient(create_app(settings)) as c:
+    with admin_client(app_settings(tmp_path_factory.mktemp("data"), realtime_factor=5.0)) as c:
         yield c
 
 

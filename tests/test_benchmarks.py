@@ -106,3 +106,14 @@ def test_synthesis_speed_reports_the_reference_case(tmp_path: Path) -> None:
     assert row["steps"] >= 3 and row["delta"] > 0.0
     assert row["arf_ratio"] >= 1.0  # nothing beats the time-optimal bound
     assert row["arf_overshoot"] <= 0.01
+
+
+def test_loop_under_load_reports_loop_timing_and_stream_latency(tmp_path: Path) -> None:
+    result = run("loop_under_load.py", "--seconds", "1.5", "--clients", "2", "--rps", "20",
+                 tmp=tmp_path)  # fmt: skip
+    assert {"rate_hz", "p99_period_error_ms", "overruns", "ws_latency_p95_ms"} <= set(result)
+    assert result["rate_hz"] == 500.0
+    details = result["details"]
+    assert isinstance(details, dict)
+    assert details["ticks"] > 100 and details["ws_frames"] > 10  # the loop ran, frames arrived
+    assert details["rest_requests"] > 10 and details["rest_errors"] == 0
