@@ -17,6 +17,8 @@ from fastapi.staticfiles import StaticFiles
 import controlcore
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.runtime import Runtime
+from controlcore.sweep import JsonDirectoryStore
+from controlcore.synthesis.store import JsonControllerStore
 from server import errors
 from server.auth import authorize, document_security
 from server.broadcast import Broadcaster
@@ -26,10 +28,12 @@ from server.loop import ControlLoop
 from server.metrics import Metrics
 from server.metrics import router as metrics_router
 from server.observe import RequestObserver
-from server.routes import runs, safety, skills, stream, system, tokens
+from server.routes import runs, safety, skills, stream, sweeps, system, tokens, tuning
 from server.services import Services
 from server.settings import Settings
+from server.sweeps import SweepService
 from server.tokens import TokenStore
+from server.tuning import TuningService
 from server.viewer import SceneViewer
 
 log = logging.getLogger(__name__)
@@ -77,7 +81,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         broadcaster = Broadcaster(
             runtime, hub, EventWatcher(runtime, loop, hub), settings.stream_backlog
         )
-        services = Services(settings, runtime, loop, viewer, hub, broadcaster)
+        tuning = TuningService(lambda: app.state.services.runtime, hub,
+                               JsonControllerStore(settings.data_dir / "controllers"))  # fmt: skip
+        sweeps = SweepService(JsonDirectoryStore(settings.data_dir / "sweeps"), workers=1)
+        services = Services(settings, runtime, loop, viewer, hub, broadcaster, tuning, sweeps)
         metrics.watch(services)
         app.state.services, app.state.metrics = services, metrics
         # what start-up built lives as long as the app: keep it out of the cyclic collector,
@@ -85,6 +92,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         gc.collect()
         gc.freeze()
         loop.start()
+        tuning.start()
         producer = asyncio.create_task(broadcaster.run(), name="taskbench-stream")
         if viewer is not None:
             viewer.start()
@@ -101,6 +109,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             with contextlib.suppress(asyncio.CancelledError):
                 await producer
             loop.stop()
+            tuning.close()
+            sweeps.close()
             if viewer is not None:
                 viewer.stop()
             gc.unfreeze()
@@ -127,6 +137,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(skills.router, prefix=API_PREFIX)
     app.include_router(stream.router, prefix=API_PREFIX)
     app.include_router(safety.router, prefix=API_PREFIX)
+    app.include_router(tuning.router, prefix=API_PREFIX)
+    app.include_router(sweeps.router, prefix=API_PREFIX)
     app.include_router(tokens.router, prefix=API_PREFIX)
     app.include_router(metrics_router)
     web_dir = settings.web_dir

@@ -11,6 +11,8 @@ from server.broadcast import Broadcaster
 from server.hub import Hub
 from server.loop import ControlLoop
 from server.settings import Settings
+from server.sweeps import SweepService
+from server.tuning import TuningService
 from server.viewer import SceneViewer
 
 
@@ -22,6 +24,8 @@ class Services:
     viewer: SceneViewer | None
     hub: Hub  # publish(topic, payload) from any thread reaches the stream's subscribers
     broadcaster: Broadcaster
+    tuning: TuningService  # identification jobs and syntheses, on a thread of their own
+    sweeps: SweepService  # transferability sweeps, on a worker beside the loop
 
 
 def get_services(request: Request) -> Services:

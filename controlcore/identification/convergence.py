@@ -70,7 +70,7 @@ class ConvergenceMonitor:
             growth = (frob - self._norm) / (t - self._t)
         self._norm, self._t = frob, t
         # with no information P grows at about rho sqrt(n) per second (the process noise alone)
-        informative = growth < 0.5 * self.ekf.settings.rho * np.sqrt(p.shape[0])
+        informative = bool(growth < 0.5 * self.ekf.settings.rho * np.sqrt(p.shape[0]))
         n = min(self._count, self.window)
         if n == 0:
             windowed = float("inf")

@@ -1,0 +1,81 @@
+"""Transferability sweeps: one program over a grid of robots and environments, run on the
+server's sweep worker (a process pool beside the control loop); progress, cancel, report."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Annotated, Any, Literal
+
+from fastapi import APIRouter, Body, Depends, HTTPException, Query, status
+
+from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
+from controlcore.sweep import SweepSpec, build_report
+from server.services import Services, get_services
+from server.sweeps import SweepService, spec_error_detail
+
+router = APIRouter(prefix="/sweeps", tags=["sweeps"])
+
+ServicesDep = Annotated[Services, Depends(get_services)]
+Metric = Literal["settle_time", "cycle_time", "peak_force", "band_violations", "events", "success"]
+
+
+def sweeps(services: Services) -> SweepService:
+    service: SweepService = services.sweeps
+    return service
+
+
+def progress(service: SweepService, sweep_id: str) -> dict[str, Any]:
+    try:
+        p = service.progress(sweep_id)
+    except UnknownNameError as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, str(exc)) from exc
+    return {**dataclasses.asdict(p), "state": p.state.value}
+
+
+@router.post("", status_code=status.HTTP_201_CREATED)
+def start_sweep(
+    services: ServicesDep,
+    spec: Annotated[dict[str, Any], Body(description="a sweep file's content (kind: sweep)")],
+) -> dict[str, Any]:
+    """Start a sweep; its cells run one after the other on the sweep worker. The spec is
+    checked completely first (422 naming the field, e.g. ``grid.stiffness.1``)."""
+    try:
+        checked = SweepSpec.from_dict(spec)
+    except SweepSpecError as exc:
+        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, spec_error_detail(exc)) from exc
+    service = sweeps(services)
+    return progress(service, service.start(checked))
+
+
+@router.get("/{sweep_id}")
+def get_sweep(sweep_id: str, services: ServicesDep) -> dict[str, Any]:
+    return progress(sweeps(services), sweep_id)
+
+
+@router.post("/{sweep_id}/cancel", status_code=status.HTTP_202_ACCEPTED)
+def cancel_sweep(sweep_id: str, services: ServicesDep) -> dict[str, Any]:
+    """Cells not yet started are cancelled, running ones finish. 409 once it has ended."""
+    service = sweeps(services)
+    try:
+        service.cancel(sweep_id)
+    except UnknownNameError as exc:
+        raise HTTPException(status.HTTP_404_NOT_FOUND, str(exc)) from exc
+    except RuntimeStateError as exc:
+        raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from exc
+    return progress(service, sweep_id)
+
+
+@router.get("/{sweep_id}/report")
+def sweep_report(
+    sweep_id: str, services: ServicesDep,
+    metric: Annotated[Metric, Query(description="what the table shows")] = "settle_time",
+) -> dict[str, Any]:  # fmt: skip
+    """Tables robot x stiffness per variant with mean / std per row and column and marked
+    outliers; 409 while the sweep runs."""
+    service = sweeps(services)
+    progress(service, sweep_id)  # 404 for an unknown id
+    result = service.result(sweep_id)
+    if result is None:
+        raise HTTPException(status.HTTP_409_CONFLICT, f"sweep {sweep_id} has no result yet")
+    report: dict[str, Any] = build_report(result, metric).to_dict()
+    return report
