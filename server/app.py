@@ -11,10 +11,10 @@ from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
 
 import controlcore
-from controlcore.runtime.runtime import Runtime
 from server import errors
+from server.data import DataServices
 from server.loop import ControlLoop
-from server.routes import runs, skills, stream, system
+from server.routes import cell, jobs, programs, recordings, runs, skills, stream, system
 from server.services import Services
 from server.settings import Settings
 from server.viewer import SceneViewer
@@ -30,13 +30,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
-        runtime = Runtime(settings.robot)
+        data = DataServices.open(settings)
+        runtime = data.cell.build_runtime()
         loop = ControlLoop(runtime, settings.realtime_factor)
         viewer = (
             SceneViewer(runtime, settings.host, settings.viser_port) if settings.viewer else None
         )
-        app.state.services = Services(settings, runtime, loop, viewer)
+        services = app.state.services = Services(settings, runtime, loop, viewer, data)
         loop.start()
+        data.start(services)
         if viewer is not None:
             viewer.start()
         log.info(
@@ -48,9 +50,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         try:
             yield
         finally:
-            loop.stop()
-            if viewer is not None:
-                viewer.stop()
+            services.loop.stop()
+            data.stop()
+            if services.viewer is not None:
+                services.viewer.stop()
 
     app = FastAPI(
         title="taskbench",
@@ -63,6 +66,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(runs.router, prefix=API_PREFIX)
     app.include_router(skills.router, prefix=API_PREFIX)
     app.include_router(stream.router, prefix=API_PREFIX)
+    for data_router in (programs, cell, jobs, recordings):
+        app.include_router(data_router.router, prefix=API_PREFIX)
     web_dir = settings.web_dir
     if (web_dir / "index.html").is_file():
         app.mount("/web", StaticFiles(directory=web_dir), name="web")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from pydantic import BaseModel, ConfigDict, Field
 
 from controlcore.runtime.run import RunRecord, RunStatus
@@ -10,16 +12,28 @@ from server.loop import LoopStats
 
 
 class RunCreate(BaseModel):
+    """Either an inline ``program`` or the name of a stored one with parameter values."""
+
     model_config = ConfigDict(extra="forbid")
 
-    program: Program = Field(
+    program: Program | None = Field(
+        None,
         description="a program built from skills (kind 'program') or a quick move of the tool "
-        "to a pose (kind 'move_to')"
+        "to a pose (kind 'move_to')",
+    )
+    program_name: str | None = Field(
+        None, description="a stored or built-in program (GET /programs), instead of 'program'"
+    )
+    parameters: dict[str, Any] = Field(
+        default_factory=dict,
+        description="with program_name: values of the program's parameters, which are its root "
+        'skill\'s (GET /programs/{name} lists them), e.g. {"force": 12.0}',
     )
 
 
 class RunOut(BaseModel):
     id: str
+    program_name: str | None = Field(description="the stored program it ran, if any")
     robot: str
     status: RunStatus
     program: dict[str, object]
@@ -37,9 +51,10 @@ class RunOut(BaseModel):
     )
 
     @staticmethod
-    def of(record: RunRecord) -> RunOut:
+    def of(record: RunRecord, program_name: str | None = None) -> RunOut:
         return RunOut(
             id=record.id,
+            program_name=program_name,
             robot=record.robot,
             status=record.status,
             program=record.program,

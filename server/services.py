@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from fastapi import Request
 
@@ -11,6 +12,9 @@ from server.loop import ControlLoop
 from server.settings import Settings
 from server.viewer import SceneViewer
 
+if TYPE_CHECKING:
+    from server.data import DataServices
+
 
 @dataclass
 class Services:
@@ -18,6 +22,8 @@ class Services:
     runtime: Runtime
     loop: ControlLoop
     viewer: SceneViewer | None
+    data: DataServices  # persistence, programs, recordings, jobs (``PUT /cell`` swaps the
+    # runtime, loop and viewer above, so read them from here each time, not once)
 
 
 def get_services(request: Request) -> Services:

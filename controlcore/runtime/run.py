@@ -14,10 +14,11 @@ class RunStatus(enum.StrEnum):
     SUCCEEDED = "succeeded"
     FAILED = "failed"
     STOPPED = "stopped"
+    INTERRUPTED = "interrupted"  # the process ended while the run was queued or running
 
     @property
     def final(self) -> bool:
-        return self in (RunStatus.SUCCEEDED, RunStatus.FAILED, RunStatus.STOPPED)
+        return self is not RunStatus.QUEUED and self is not RunStatus.RUNNING
 
 
 @dataclass

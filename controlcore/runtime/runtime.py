@@ -143,12 +143,7 @@ class Runtime:
 
         Raises ProgramError (naming the field) before anything is queued.
         """
-        plan: MoveToProgram | ProgramPlan
-        if isinstance(program, ProgramDocument):
-            plan = plan_program(program, self.library, self.frames.names())
-        else:
-            check_program(program, self.profile, self.cell_spec)
-            plan = program
+        plan = self.check(program)
         record = RunRecord(
             uuid.uuid4().hex[:12], program.model_dump(mode="json"), self.profile.name
         )
@@ -156,6 +151,14 @@ class Runtime:
             self._runs[record.id] = record
         self._commands.put(_Start(record.id, plan))
         return dataclasses.replace(record)
+
+    def check(self, program: MoveToProgram | ProgramDocument) -> MoveToProgram | ProgramPlan:
+        """Validate ``program`` against this robot, cell and library without running it;
+        returns what a run would execute. Raises ProgramError naming the field."""
+        if isinstance(program, ProgramDocument):
+            return plan_program(program, self.library, self.frames.names())
+        check_program(program, self.profile, self.cell_spec)
+        return program
 
     def stop(self, run_id: str, reason: str = "stopped by request") -> None:
         """Request a stop; it takes effect at the next tick. Raises RuntimeStateError for a
