@@ -14,6 +14,7 @@ from server.catalog.skills import SkillCatalog
 from server.cell import CellConfig, CellControl, startup_config
 from server.jobs import JobDispatcher
 from server.journal import RunJournal
+from server.quality import assess
 from server.recording.recorder import Recorder
 from server.records import RecordKeeper
 from server.services import Services
@@ -47,6 +48,11 @@ class DataServices:
         jobs = store.jobs.interrupt_running("interrupted: the server stopped during the run")
         if runs or jobs:
             log.warning("marked %d runs and %d jobs as interrupted", len(runs), len(jobs))
+        for run_id in runs:  # their quality record: failed, without a recording
+            stored = store.runs.get(run_id)
+            if stored is not None:
+                quality = assess(stored.record, stored.program_name, None)
+                store.quality.put(run_id, quality.model_dump(mode="json"))
         skills = SkillCatalog(SkillLibrary.load(), store.skills)
         programs = ProgramCatalog(load_builtin_programs(), store.programs)
         skills.programs_using = programs.using

@@ -1,0 +1,46 @@
+"""A test client on a fresh data directory, and waiting for runs and jobs to end."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+from fastapi.testclient import TestClient
+
+from server.app import create_app
+from server.settings import Settings
+
+API = "/api/v1"
+
+
+def data_client(data_dir: Path, robot: str = "ur5") -> TestClient:
+    settings = Settings(data_dir=data_dir, robot=robot, realtime_factor=10.0, viewer=False)
+    return TestClient(create_app(settings))
+
+
+def wait_for(client: TestClient, url: str, done: tuple[str, ...], timeout: float = 30.0) -> Any:
+    """GET ``url`` until its ``status`` is one of ``done``."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        body = client.get(url).json()
+        if body["status"] in done:
+            return body
+        time.sleep(0.05)
+    raise AssertionError(f"{url} did not reach {done} in {timeout} s: {body}")
+
+
+RUN_DONE = ("succeeded", "failed", "stopped", "interrupted")
+JOB_DONE = ("succeeded", "failed", "cancelled", "interrupted")
+
+
+def wait_quality(client: TestClient, run_id: str, timeout: float = 30.0) -> Any:
+    """The run's quality record, once written (shortly after the run ends)."""
+    wait_for(client, f"{API}/runs/{run_id}", RUN_DONE, timeout)
+    end = time.monotonic() + 5.0
+    while time.monotonic() < end:
+        response = client.get(f"{API}/runs/{run_id}/quality")
+        if response.status_code == 200:
+            return response.json()
+        time.sleep(0.05)
+    raise AssertionError(f"no quality record for run {run_id}")
