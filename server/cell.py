@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import threading
+import time
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
@@ -134,6 +135,7 @@ class CellControl:
 
     def reconfigure(self, services: Services, config: CellConfig) -> None:
         """Rebuild the runtime for ``config`` and swap it in; CellBusyError while a run is open."""
+        self._settle(services)
         with self.lock:
             reason = self.busy(services)
             if reason is not None:
@@ -149,6 +151,16 @@ class CellControl:
             self.config = config
             self.store.put(config.model_dump(mode="json"))
             log.info("cell reconfigured: %s", runtime.profile.display_name)
+
+    def _settle(self, services: Services, timeout: float = 1.0) -> None:
+        """Wait (without the lock, up to ``timeout`` s) while runs that have ended in the
+        runtime are still being written by the records thread."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            open_runs = self.journal.open_runs()
+            if not open_runs or not all(services.runtime.run(r).status.final for r in open_runs):
+                return
+            time.sleep(0.01)
 
     @staticmethod
     def _new_viewer(viewer: SceneViewer, runtime: Runtime) -> SceneViewer | None:
