@@ -27,6 +27,7 @@ def _serve(args: argparse.Namespace) -> int:
 
     from server.app import create_app
     from server.settings import Settings
+    from server.store import Store, StoreError
 
     overrides: dict[str, Any] = {
         key: value
@@ -47,6 +48,11 @@ def _serve(args: argparse.Namespace) -> int:
         for error in exc.errors():
             print(f"taskbench: {_location('setting', error['loc'])}: {error['msg']}",
                   file=sys.stderr)  # fmt: skip
+        return 2
+    try:  # a database this version cannot use is refused before anything starts
+        Store.open(settings.data_dir).close()
+    except StoreError as exc:
+        print(f"taskbench: {exc}", file=sys.stderr)
         return 2
     logging.basicConfig(
         level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s"
