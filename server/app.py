@@ -14,7 +14,7 @@ import controlcore
 from server import errors
 from server.data import DataServices
 from server.loop import ControlLoop
-from server.routes import cell, jobs, programs, recordings, runs, skills, stream, system
+from server.routes import cell, jobs, programs, recordings, runs, safety, skills, stream, system
 from server.services import Services
 from server.settings import Settings
 from server.viewer import SceneViewer
@@ -66,6 +66,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(runs.router, prefix=API_PREFIX)
     app.include_router(skills.router, prefix=API_PREFIX)
     app.include_router(stream.router, prefix=API_PREFIX)
+    app.include_router(safety.router, prefix=API_PREFIX)
     for data_router in (programs, cell, jobs, recordings):
         app.include_router(data_router.router, prefix=API_PREFIX)
     web_dir = settings.web_dir

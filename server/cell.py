@@ -125,6 +125,8 @@ class CellControl:
 
     def busy(self, services: Services) -> str | None:
         """Why the cell cannot be reconfigured now, or None."""
+        if services.runtime.estop_engaged:  # a new runtime would drop it: release it first
+            return "the e-stop is engaged"
         active = services.runtime.active_run_id
         if active is not None:
             return f"run {active} is running"
@@ -139,7 +141,7 @@ class CellControl:
         with self.lock:
             reason = self.busy(services)
             if reason is not None:
-                raise CellBusyError(f"the cell cannot change while {reason}; stop it first")
+                raise CellBusyError(f"the cell cannot change while {reason}")
             runtime = self.build_runtime(config)
             old_loop, viewer = services.loop, services.viewer
             old_loop.stop()

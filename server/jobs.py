@@ -33,6 +33,7 @@ log = logging.getLogger(__name__)
 _OUTCOME = {
     RunStatus.SUCCEEDED: JobStatus.SUCCEEDED,
     RunStatus.FAILED: JobStatus.FAILED,
+    RunStatus.FAULTED: JobStatus.FAILED,  # the safety layer or the e-stop ended it
     RunStatus.STOPPED: JobStatus.CANCELLED,
     RunStatus.INTERRUPTED: JobStatus.INTERRUPTED,
 }

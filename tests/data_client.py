@@ -30,7 +30,7 @@ def wait_for(client: TestClient, url: str, done: tuple[str, ...], timeout: float
     raise AssertionError(f"{url} did not reach {done} in {timeout} s: {body}")
 
 
-RUN_DONE = ("succeeded", "failed", "stopped", "interrupted")
+RUN_DONE = ("succeeded", "failed", "stopped", "faulted", "interrupted")
 JOB_DONE = ("succeeded", "failed", "cancelled", "interrupted")
 
 

@@ -15,6 +15,7 @@ class RunStatus(enum.StrEnum):
     FAILED = "failed"
     STOPPED = "stopped"
     INTERRUPTED = "interrupted"  # the process ended while the run was queued or running
+    FAULTED = "faulted"  # ended by the safety layer or the e-stop
 
     @property
     def final(self) -> bool:

@@ -8,6 +8,7 @@ controller gets back is the measurement ``feedback_delay_cycles`` old, as from a
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import mujoco
@@ -96,6 +97,9 @@ class SimCell:
             Measurement(0.0, self._zero, self._zero, np.zeros(6)),
         )
         self._q_ref = np.zeros(self.nq)
+        self._dropout = 0  # cycles the feedback stays frozen (fault injection)
+        self._speed_scaling = 1.0
+        self._last: Measurement | None = None
         self.reset(np.asarray(profile.home, dtype=float))
 
     @property
@@ -118,11 +122,12 @@ class SimCell:
         self._command.fill(self._zero)
         sample = self._sample()
         self._feedback.fill(sample)
+        self._last, self._dropout = sample, 0
         return sample
 
     def step(self, qd_command: Vector) -> Measurement:
         """Run one control cycle with the joint velocity command ``qd_command`` [rad/s]."""
-        applied = self._command.push(qd_command.copy())
+        applied = self._command.push(qd_command * self._speed_scaling)
         if self._velocity_interface:
             self.data.ctrl[:] = applied
         else:  # position increments, extrapolated from the last commanded position
@@ -132,7 +137,37 @@ class SimCell:
             np.maximum(q_ref, self._lower, out=q_ref)
             self.data.ctrl[:] = q_ref
         mujoco.mj_step(self.model, self.data, nstep=self.substeps)
-        return self._feedback.push(self._sample())
+        fresh = self._feedback.push(self._sample())
+        if self._dropout > 0 and self._last is not None:
+            self._dropout -= 1
+            return self._last  # the robot repeats its last report
+        self._last = fresh
+        return fresh
+
+    @property
+    def speed_scaling(self) -> float:
+        """The robot's speed override (the pendant's slider): commands are scaled by it."""
+        return self._speed_scaling
+
+    @speed_scaling.setter
+    def speed_scaling(self, value: float) -> None:
+        if not (math.isfinite(value) and 0.0 < value <= 1.0):
+            raise ConfigurationError(f"speed_scaling must be in (0, 1], got {value}")
+        self._speed_scaling = float(value)
+
+    def halt(self) -> None:
+        """Stop now: the commands still on their way to the robot are discarded (as a
+        protective stop does), so the servos hold from the next cycle."""
+        self._command.fill(self._zero)
+        if not self._velocity_interface:
+            self._q_ref[:] = self.data.qpos[self._qi]
+
+    def drop_feedback(self, cycles: int) -> None:
+        """Fault injection: the next ``cycles`` reports repeat the last one (a stalled sensor
+        or a lost connection), while the physics goes on."""
+        if cycles < 0:
+            raise ConfigurationError(f"dropout cycles must be >= 0, got {cycles}")
+        self._dropout = cycles
 
     def _sample(self) -> Measurement:
         d = self.data

@@ -58,6 +58,8 @@ def create_run(body: RunCreate, services: ServicesDep) -> RunOut:
         record = services.data.cell.submit(services, program, name)
     except ProgramError as exc:
         raise http_error(blame_parameter(exc, body.parameters)) from exc
+    except RuntimeStateError as exc:  # the e-stop is engaged
+        raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from exc
     return RunOut.of(record, name)
 
 
