@@ -16,7 +16,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from controlcore.errors import RuntimeStateError
-from controlcore.robots.profile import RobotProfile, available_profiles, load_profile
+from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord
 from controlcore.runtime.runtime import Runtime
 from controlcore.sim.scene import CellSpec
@@ -26,6 +26,7 @@ from server.catalog.skills import SkillCatalog
 from server.journal import RunJournal
 from server.loop import ControlLoop
 from server.services import Services
+from server.settings import known_robot
 from server.store.cell import CellConfigStore
 from server.viewer import SceneViewer
 
@@ -60,13 +61,7 @@ class CellConfig(BaseModel):
     environment: CellSpec = Field(CellSpec(), description="table, plate, fixtures, physics")
     overrides: ProfileOverrides = Field(ProfileOverrides(), description="profile settings replaced")
 
-    @field_validator("robot")
-    @classmethod
-    def _known(cls, value: str) -> str:
-        known = available_profiles()
-        if value not in known:
-            raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
-        return value
+    _known = field_validator("robot")(known_robot)
 
     def profile(self) -> RobotProfile:
         return self.overrides.apply(load_profile(self.robot))

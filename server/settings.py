@@ -38,7 +38,12 @@ class Settings(BaseSettings):
     @field_validator("robot")
     @classmethod
     def _known_robot(cls, value: str) -> str:
-        known = available_profiles()
-        if value not in known:
-            raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
-        return value
+        return known_robot(value)
+
+
+def known_robot(value: str) -> str:
+    """``value`` if it names a robot profile; ValueError listing the known ones otherwise."""
+    known = available_profiles()
+    if value not in known:
+        raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
+    return value

@@ -6,14 +6,13 @@ from __future__ import annotations
 import json
 import threading
 import time
-from collections.abc import Iterator
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
 
-from tests.data_client import API, JOB_DONE, data_client, wait_for
+from tests.data_client import API, JOB_DONE, wait_for
 
 HOLD = {"name": "hold_for", "kind": "concurrency", "children": [{"skill": "hold_pose"}],
         "parameters": {"seconds": {"type": "number", "default": 0.2, "minimum": 0.0}},
@@ -23,10 +22,10 @@ PROGRAM = {"kind": "program", "name": "hold part", "skills": [HOLD], "root": {"s
 
 
 @pytest.fixture(scope="module")
-def client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[TestClient]:
-    with data_client(tmp_path_factory.mktemp("data")) as c:
-        assert c.post(f"{API}/programs", json=PROGRAM).status_code == 201
-        yield c
+def client(api: TestClient) -> TestClient:
+    """The app with the program the jobs run."""
+    assert api.post(f"{API}/programs", json=PROGRAM).status_code == 201
+    return api
 
 
 def post_job(client: TestClient, key: str, **body: Any) -> Any:

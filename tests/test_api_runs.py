@@ -6,7 +6,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -26,27 +25,16 @@ HOLD = {"name": "hold_for", "kind": "concurrency", "children": [{"skill": "hold_
 
 
 @pytest.fixture(scope="module")
-def data_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tmp_path_factory.mktemp("data")
-
-
-@pytest.fixture(scope="module")
-def client(data_dir: Path) -> Iterator[TestClient]:
-    with data_client(data_dir) as c:
-        yield c
-
-
-@pytest.fixture(scope="module")
-def pressed(client: TestClient) -> dict[str, Any]:
+def pressed(api: TestClient) -> dict[str, Any]:
     """A run of the built-in press program with a 6 N force, and its quality record."""
     body = {"program_name": "press on plate", "parameters": {"force": 6.0, "seconds": 1.0}}
-    response = client.post(f"{API}/runs", json=body)
+    response = api.post(f"{API}/runs", json=body)
     assert response.status_code == 201, response.text
     run = response.json()
     assert run["program_name"] == "press on plate"
     values = run["program"]["root"]["values"]
     assert values == {"force": 6.0, "seconds": 1.0}  # the snapshot carries the overrides
-    return {"run": run, "quality": wait_quality(client, run["id"], timeout=60.0)}
+    return {"run": run, "quality": wait_quality(api, run["id"], timeout=60.0)}
 
 
 def test_a_stored_program_runs_with_its_parameters(pressed: dict[str, Any]) -> None:
@@ -59,13 +47,13 @@ def test_a_stored_program_runs_with_its_parameters(pressed: dict[str, Any]) -> N
     assert [e["event"] for e in quality["events"]][-1] == "done"
 
 
-def test_the_quality_record_measures_the_press(client: TestClient, pressed: dict[str, Any]) -> None:
+def test_the_quality_record_measures_the_press(api: TestClient, pressed: dict[str, Any]) -> None:
     quality = pressed["quality"]
     (band,) = quality["bands"]
     assert band["path"] == "program.root.children[2].children[0]"
     assert band["samples"] > 0 and 0.5 <= band["inside_fraction"] <= 1.0
     assert quality["band_compliance"] == band["inside_fraction"]
-    assert band["violations"] == len({e["t"] for e in client.get(
+    assert band["violations"] == len({e["t"] for e in api.get(
         f"{API}/runs/{pressed['run']['id']}").json()["force_events"]
         if e["safeguard"] in ("time_shift", "lower_a")})  # fmt: skip
     recording = quality["recording"]
@@ -75,10 +63,10 @@ def test_the_quality_record_measures_the_press(client: TestClient, pressed: dict
 
 
 def test_the_recording_downloads_as_csv_with_every_tick(
-    client: TestClient, pressed: dict[str, Any]
+    api: TestClient, pressed: dict[str, Any]
 ) -> None:
     run_id = pressed["run"]["id"]
-    text = client.get(f"{API}/runs/{run_id}/recording.csv").text
+    text = api.get(f"{API}/runs/{run_id}/recording.csv").text
     rows = list(csv.DictReader(io.StringIO(text)))
     assert len(rows) == pressed["quality"]["recording"]["samples"]
     seq = np.array([int(r["seq"]) for r in rows])
@@ -91,10 +79,10 @@ def test_the_recording_downloads_as_csv_with_every_tick(
 
 
 def test_the_recording_downloads_as_mcap_with_json_channels(
-    client: TestClient, pressed: dict[str, Any]
+    api: TestClient, pressed: dict[str, Any]
 ) -> None:
     run_id = pressed["run"]["id"]
-    response = client.get(f"{API}/runs/{run_id}/recording.mcap")
+    response = api.get(f"{API}/runs/{run_id}/recording.mcap")
     assert response.status_code == 200
     reader = make_reader(io.BytesIO(response.content))
     summary = reader.get_summary()
@@ -110,28 +98,28 @@ def test_the_recording_downloads_as_mcap_with_json_channels(
 
 
 def test_runs_are_listed_from_the_store_newest_first(
-    client: TestClient, pressed: dict[str, Any]
+    api: TestClient, pressed: dict[str, Any]
 ) -> None:
     program = {"kind": "program", "name": "hold", "skills": [HOLD], "root": {"skill": "hold_for"}}
-    run_id = client.post(f"{API}/runs", json={"program": program}).json()["id"]
-    wait_for(client, f"{API}/runs/{run_id}", RUN_DONE)
-    runs = client.get(f"{API}/runs", params={"limit": 2}).json()
+    run_id = api.post(f"{API}/runs", json={"program": program}).json()["id"]
+    wait_for(api, f"{API}/runs/{run_id}", RUN_DONE)
+    runs = api.get(f"{API}/runs", params={"limit": 2}).json()
     assert [r["id"] for r in runs] == [run_id, pressed["run"]["id"]]
-    succeeded = client.get(f"{API}/runs", params={"status": "succeeded"}).json()
+    succeeded = api.get(f"{API}/runs", params={"status": "succeeded"}).json()
     assert {run_id, pressed["run"]["id"]} <= {r["id"] for r in succeeded}
 
 
-def test_the_current_run_shows_its_live_state(client: TestClient) -> None:
+def test_the_current_run_shows_its_live_state(api: TestClient) -> None:
     program = {"kind": "program", "name": "hold", "skills": [HOLD],
                "root": {"skill": "hold_for", "values": {"seconds": 3.0}}}  # fmt: skip
-    run_id = client.post(f"{API}/runs", json={"program": program}).json()["id"]
-    wait_for(client, f"{API}/runs/{run_id}", ("running",))
-    current = client.get(f"{API}/runs/current").json()
+    run_id = api.post(f"{API}/runs", json={"program": program}).json()["id"]
+    wait_for(api, f"{API}/runs/{run_id}", ("running",))
+    current = api.get(f"{API}/runs/current").json()
     assert current["run"]["id"] == run_id and current["elapsed"] >= 0.0
     assert [m["event"] for m in current["monitors"]] == ["held"]
-    client.post(f"{API}/runs/{run_id}/stop")
-    assert wait_for(client, f"{API}/runs/{run_id}", RUN_DONE)["status"] == "stopped"
-    idle = client.get(f"{API}/runs/current").json()
+    api.post(f"{API}/runs/{run_id}/stop")
+    assert wait_for(api, f"{API}/runs/{run_id}", RUN_DONE)["status"] == "stopped"
+    idle = api.get(f"{API}/runs/current").json()
     assert idle["run"] is None and idle["monitors"] == []
 
 
@@ -150,23 +138,23 @@ def test_the_current_run_shows_its_live_state(client: TestClient) -> None:
     ],
 )  # fmt: skip
 def test_a_bad_stored_run_request_names_the_field(
-    client: TestClient, body: dict[str, Any], loc: list[Any]
+    api: TestClient, body: dict[str, Any], loc: list[Any]
 ) -> None:
-    response = client.post(f"{API}/runs", json=body)
+    response = api.post(f"{API}/runs", json=body)
     assert response.status_code == 422, response.text
     assert response.json()["detail"][0]["loc"] == loc
 
 
-def test_quality_of_an_unknown_or_open_run(client: TestClient) -> None:
-    assert client.get(f"{API}/runs/nope/quality").status_code == 404
-    assert client.get(f"{API}/runs/nope/recording.csv").status_code == 404
+def test_quality_of_an_unknown_or_open_run(api: TestClient) -> None:
+    assert api.get(f"{API}/runs/nope/quality").status_code == 404
+    assert api.get(f"{API}/runs/nope/recording.csv").status_code == 404
     program = {"kind": "program", "name": "hold", "skills": [HOLD],
                "root": {"skill": "hold_for", "values": {"seconds": 5.0}}}  # fmt: skip
-    run_id = client.post(f"{API}/runs", json={"program": program}).json()["id"]
-    assert client.get(f"{API}/runs/{run_id}/quality").status_code == 409
-    assert client.get(f"{API}/runs/{run_id}/recording").status_code == 404
-    client.post(f"{API}/runs/{run_id}/stop")
-    quality = wait_quality(client, run_id)
+    run_id = api.post(f"{API}/runs", json={"program": program}).json()["id"]
+    assert api.get(f"{API}/runs/{run_id}/quality").status_code == 409
+    assert api.get(f"{API}/runs/{run_id}/recording").status_code == 404
+    api.post(f"{API}/runs/{run_id}/stop")
+    quality = wait_quality(api, run_id)
     assert quality["outcome"] == "fail" and quality["status"] == "stopped"
 
 
@@ -175,10 +163,10 @@ def test_runs_left_running_by_a_dead_process_come_back_interrupted(tmp_path: Pat
     left = RunRecord("deadbeef0001", {"kind": "program"}, "ur5", status=RunStatus.RUNNING)
     store.runs.insert(left, "press on plate")
     store.close()
-    with data_client(tmp_path) as client:
-        run = client.get(f"{API}/runs/deadbeef0001").json()
+    with data_client(tmp_path) as api:
+        run = api.get(f"{API}/runs/deadbeef0001").json()
         assert run["status"] == "interrupted" and "server stopped" in run["reason"]
         assert run["program_name"] == "press on plate"
-        quality = client.get(f"{API}/runs/deadbeef0001/quality").json()
+        quality = api.get(f"{API}/runs/deadbeef0001/quality").json()
         assert quality["outcome"] == "fail" and quality["recording"] is None
-        assert client.post(f"{API}/runs/deadbeef0001/stop").status_code == 409
+        assert api.post(f"{API}/runs/deadbeef0001/stop").status_code == 409

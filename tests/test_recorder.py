@@ -61,6 +61,10 @@ def test_a_run_read_in_time_has_every_tick(runtime: Runtime, tmp_path: Path) -> 
     assert np.all(np.diff(recording.rows["seq"]) == 1)
     assert (tmp_path / f"{recording.run_id}.npz").is_file()
     assert not list(tmp_path.glob("*.part"))  # the capture file is gone
+    for row, force in zip(recording.rows[::25], recording.contact_force[::25], strict=True):
+        rotation = row["tcp_rotation"]
+        expected = rotation @ runtime.tool_gravity.contact(row["wrench"], rotation)[:3]
+        assert force == pytest.approx(expected, abs=1e-9)
 
 
 def test_ticks_lost_to_a_wrapped_ring_are_recorded_as_a_gap(

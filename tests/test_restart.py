@@ -36,7 +36,8 @@ def serve(data_dir: Path) -> tuple[subprocess.Popen[str], int]:
     port = free_port()
     env = dict(os.environ, TASKBENCH_DATA_DIR=str(data_dir))
     process = subprocess.Popen(
-        [*TASKBENCH, "serve", "--port", str(port), "--no-viewer"], cwd=ROOT, env=env,
+        [*TASKBENCH, "serve", "--port", str(port), "--no-viewer", "--realtime-factor", "2"],
+        cwd=ROOT, env=env,
         stdout=(data_dir / "serve.log").open("a"), stderr=subprocess.STDOUT, text=True,
     )  # fmt: skip
     deadline = time.monotonic() + 60.0
@@ -83,8 +84,12 @@ def test_a_killed_server_comes_back_with_program_job_and_interrupted_run(tmp_pat
         after = call(port, f"/jobs/{job['id']}")
         assert after["status"] == "interrupted" and after["run_id"] == run_id
         assert call(port, f"/runs/{run_id}/quality")["outcome"] == "fail"
-        # the job queued behind it runs after the restart
-        assert wait(port, f"/jobs/{queued['id']}", "running")["run_id"] != run_id
+        # the job queued behind it is started after the restart
+        deadline = time.monotonic() + 30.0
+        while (later := call(port, f"/jobs/{queued['id']}"))["status"] == "queued":
+            assert time.monotonic() < deadline, later
+            time.sleep(0.1)
+        assert later["run_id"] is not None and later["run_id"] != run_id
         repeat = call(port, "/jobs", {"program_name": "long hold"}, {"Idempotency-Key": "part-7"})
         assert repeat["id"] == job["id"]
     finally:

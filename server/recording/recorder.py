@@ -21,6 +21,7 @@ import numpy as np
 
 from controlcore.runtime.run import RunRecord
 from controlcore.runtime.runtime import Runtime
+from controlcore.sensing.tool_gravity import GRAVITY
 from server.recording.recording import BandSamples, Recording, find_gaps
 
 log = logging.getLogger(__name__)
@@ -121,13 +122,11 @@ class Recorder:
 
     @staticmethod
     def _contact_force(runtime: Runtime, rows: np.ndarray) -> np.ndarray:
-        """World-axes contact force of each row (tared wrench less the tool's weight)."""
-        gravity = runtime.tool_gravity
-        out = np.empty((len(rows), 3))
-        for i, (wrench, rotation) in enumerate(zip(rows["wrench"], rows["tcp_rotation"],
-                                                   strict=True)):  # fmt: skip
-            out[i] = rotation @ gravity.contact(wrench, rotation)[:3]  # sensor axes = tcp axes
-        return out
+        """World-axes contact force of each row: the tared sensor force turned to world axes
+        less the tool's weight (as ``ToolGravity.contact``, vectorized; sensor axes are the
+        tool centre point's)."""
+        force = np.einsum("nij,nj->ni", rows["tcp_rotation"], rows["wrench"][:, :3])
+        return force - runtime.tool_gravity.mass * GRAVITY
 
     def _discard(self) -> None:
         capture, self._capture = self._capture, None

@@ -15,6 +15,14 @@ class Migration:
     statements: tuple[str, ...]
 
 
+_DOCUMENT_TABLE = """CREATE TABLE {table} (
+    name TEXT PRIMARY KEY,
+    document TEXT NOT NULL,
+    revision INTEGER NOT NULL,
+    created_at REAL NOT NULL,
+    updated_at REAL NOT NULL
+)"""
+
 _BLOB_TABLE = """CREATE TABLE {table} (
     id TEXT PRIMARY KEY,
     robot TEXT NOT NULL,
@@ -29,20 +37,8 @@ MIGRATIONS: tuple[Migration, ...] = (
         1,
         "programs, user skills, runs, quality records, jobs, models, controllers, cell",
         (
-            """CREATE TABLE programs (
-                name TEXT PRIMARY KEY,
-                document TEXT NOT NULL,
-                revision INTEGER NOT NULL,
-                created_at REAL NOT NULL,
-                updated_at REAL NOT NULL
-            )""",
-            """CREATE TABLE skill_prototypes (
-                name TEXT PRIMARY KEY,
-                document TEXT NOT NULL,
-                revision INTEGER NOT NULL,
-                created_at REAL NOT NULL,
-                updated_at REAL NOT NULL
-            )""",
+            _DOCUMENT_TABLE.format(table="programs"),
+            _DOCUMENT_TABLE.format(table="skill_prototypes"),
             """CREATE TABLE runs (
                 id TEXT PRIMARY KEY,
                 seq INTEGER NOT NULL,
