@@ -49,6 +49,13 @@ def test_the_cell_cannot_change_while_a_run_is_open(api: TestClient) -> None:
     wait_for(api, f"{API}/runs/{run_id}", RUN_DONE)
 
 
+def test_the_cell_cannot_change_while_the_estop_is_engaged(api: TestClient) -> None:
+    assert api.post(f"{API}/estop", json={"reason": "guard door"}).status_code == 202
+    response = api.put(f"{API}/cell", json={"robot": "ur5"})
+    assert response.status_code == 409 and "e-stop" in response.json()["detail"]
+    assert api.post(f"{API}/estop/reset").status_code == 200
+
+
 def test_a_new_environment_and_interface_take_effect_and_persist(
     api: TestClient, data_dir: Path
 ) -> None:

@@ -85,6 +85,7 @@ def list_jobs(
 
 @router.get("/{job_id}")
 def get_job(job_id: str, services: ServicesDep) -> JobOut:
+    """Status, run id, queue position and webhook delivery of a job."""
     return _job(services, job_id)
 
 

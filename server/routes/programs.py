@@ -128,6 +128,8 @@ def export_program(name: str, services: ServicesDep) -> Response:
 def get_program(
     name: str, services: ServicesDep, format: Literal["json", "yaml"] = "json"
 ) -> ProgramOut | Response:
+    """The program with its parameters and revision; ``?format=yaml`` gives the document as
+    YAML instead. 404 for an unknown name."""
     try:
         entry = services.data.programs.get(name)
     except HANDLED as exc:

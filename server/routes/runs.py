@@ -109,6 +109,7 @@ def current_run(services: ServicesDep) -> CurrentRun:
 
 @router.get("/{run_id}")
 def get_run(run_id: str, services: ServicesDep) -> RunOut:
+    """A run: live while the cell runs it, from the store afterwards (also across restarts)."""
     stored = services.data.journal.get(services.runtime, run_id)
     if stored is None:
         raise not_found(run_id)

@@ -44,6 +44,7 @@ def list_skills(services: ServicesDep) -> list[SkillOut]:
 
 @router.get("/skills/{name}")
 def get_skill(name: str, services: ServicesDep) -> SkillOut:
+    """One skill, resolved through its prototype chain; 404 if the library has no such skill."""
     try:
         return _resolved(services, name)
     except ProgramError as exc:
