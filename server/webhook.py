@@ -65,10 +65,14 @@ class WebhookSender:
                 except Exception:  # a bad payload must not end the sender
                     log.exception("webhook of job %s failed", job.id)
 
+    def delays(self) -> list[float]:
+        """The waits after each failed attempt but the last [s]: doubling."""
+        return [self.first_delay * 2.0**k for k in range(self.attempts - 1)]
+
     def _deliver(self, client: httpx.Client, job: Job, url: str) -> None:
         body = self.payload(job)
-        delay = self.first_delay
-        for attempt in range(1, self.attempts + 1):
+        delays = [*self.delays(), 0.0]
+        for attempt, delay in enumerate(delays, start=1):
             try:
                 response = client.post(url, json=body)
                 if response.is_success:
@@ -83,4 +87,3 @@ class WebhookSender:
                                   attempt)  # fmt: skip
             if last or self._stop.wait(delay):
                 return
-            delay *= 2.0
