@@ -68,3 +68,18 @@ def test_iekf_identify_reports_the_reference_case_and_every_robot(tmp_path: Path
     assert case["model_error"] < 0.001  # it converged, below the threshold it reports
     overlay = case["overlay"]
     assert len(overlay["t"]) == len(overlay["measured"]) == len(overlay["model"]) > 100
+
+
+def test_sweep_speed_reports_each_worker_count_with_the_same_metrics(tmp_path: Path) -> None:
+    spec = tmp_path / "tiny.yaml"
+    spec.write_text(
+        "kind: sweep\nname: tiny\nprogram: {name: press_on_plate, overrides: "
+        "{press_and_hold: {seconds: 0.2}}}\ngrid: {robots: [ur5], stiffness: [10800, 54600]}\n"
+    )
+    result = run("sweep_speed.py", "--spec", str(spec), "--workers", "1", "2", tmp=tmp_path)
+    runs = result["runs"]
+    assert isinstance(runs, list) and [(r["backend"], r["workers"]) for r in runs] == [
+        ("local", 1), ("local", 2)
+    ]  # fmt: skip
+    assert all(r["same_metrics"] and r["failed"] == 0 for r in runs)
+    assert all(r["sim_per_wall"]["ur5"] > 0.0 for r in runs)

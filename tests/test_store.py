@@ -9,7 +9,12 @@ import pytest
 
 from controlcore.errors import UnknownNameError
 from controlcore.runtime.run import RunRecord, RunStatus
+from controlcore.synthesis import plant_from_modal
+from controlcore.synthesis.reference import REFERENCE_BOX, reference_model
+from controlcore.synthesis.store import ControllerStore
+from controlcore.synthesis.synthesize import synthesize
 from server.store import Database, DuplicateError, JobStatus, Store, StoreError
+from server.store.controllers import DatabaseControllerStore
 from server.store.migrations import MIGRATIONS, Migration
 
 
@@ -97,3 +102,16 @@ def test_models_and_controllers_are_stored_by_id_with_robot_and_axis(tmp_path: P
     with pytest.raises(UnknownNameError, match="unknown identified model 'nope'"):
         store.models.get("nope")
     assert store.models.delete(model.id) and store.models.find(robot="ur5") == []
+
+
+def test_the_synthesis_service_can_keep_its_controllers_in_the_database(tmp_path: Path) -> None:
+    store = Store.open(tmp_path)
+    result = synthesize(plant_from_modal(reference_model()), 2.0, REFERENCE_BOX, 100.0, 75.0,
+                        125.0, tolerance=0.3, time_limit=0.0)  # one bisection step  # fmt: skip
+    controllers: ControllerStore = DatabaseControllerStore(store.controllers, "ur5", "z")  # mypy
+    cid = controllers.save(result, "axis-z")
+    assert controllers.list() == ["axis-z"]
+    loaded = controllers.load(cid)
+    assert loaded.to_dict() == result.to_dict()
+    assert store.controllers.get(cid).metadata["delta"] == result.delta
+    assert DatabaseControllerStore(store.controllers, "panda", "z").list() == []

@@ -36,8 +36,9 @@ from controlcore.sensing.bias import estimate_bias
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, cell_frames
+from controlcore.skills.board import Board
 from controlcore.skills.document import ProgramDocument
-from controlcore.skills.executor import ProgramExecutor
+from controlcore.skills.executor import ForceReading, ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
 from controlcore.skills.plan import ProgramPlan, plan_program
 from controlcore.skills.program import MoveToProgram, check_program
@@ -117,7 +118,7 @@ class Runtime:
         )  # fmt: skip
         self._idle_fault: Fault | None = None  # reported once while no run is active
         self._watch: str | None = None  # see watch()
-        self._model_errors: dict[str, float] = {}  # see publish_model_error()
+        self.board = Board()  # shared with the hosts of the runs (identification, synthesis)
         self.tare()  # the robot zeroes its F/T sensor at start
 
     def tare(self, seconds: float = 0.1) -> None:
@@ -244,6 +245,13 @@ class Runtime:
             return []
         return active.skill.bands()
 
+    def active_forces(self) -> list[ForceReading]:
+        """Force readings of the active program's push skills at the last tick (any thread)."""
+        active = self._active
+        if active is None or not isinstance(active.skill, ProgramExecutor):
+            return []
+        return active.skill.force_readings()
+
     def active_monitors(self) -> list[tuple[str, str, float]]:
         """(path, event, current value) of the active program's monitors (any thread)."""
         active = self._active
@@ -267,10 +275,10 @@ class Runtime:
     def publish_model_error(self, model: str, error: float) -> None:
         """The latest error of the identified model ``model`` (any thread); monitors of kind
         ``model_error_below`` read it from the next tick."""
-        self._model_errors[model] = error
+        self.board.publish_model_error(model, error)
 
     def model_errors(self) -> dict[str, float]:
-        return dict(self._model_errors)
+        return self.board.model_errors()
 
     def _watched(self) -> bool:
         selector = self._watch
@@ -357,7 +365,7 @@ class Runtime:
             active = self._begin(self._pending.popleft(), m)
         if active is None:
             return None
-        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics, self._model_errors)
+        ctx = TickContext(m.t - active.t0, self.dt, m, self.kinematics, self.board)
         result = active.skill.tick(ctx)
         if result.status is not SkillStatus.RUNNING:
             final = (
@@ -391,7 +399,7 @@ class Runtime:
                 if isinstance(program, ProgramPlan)
                 else MoveToSkill(program, self.frames)
             )
-            skill.enter(TickContext(0.0, self.dt, m, self.kinematics))
+            skill.enter(TickContext(0.0, self.dt, m, self.kinematics, self.board))
         except Exception as exc:  # a run that cannot start fails; the loop goes on
             log.exception("run %s could not start", record.id)
             with self._lock:

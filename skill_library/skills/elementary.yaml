@@ -25,6 +25,17 @@ parameters:
   max_speed: {type: number, unit: m/s, default: 0.25, minimum: 0.0, maximum: 2.0}
   gain: {type: number, unit: 1/s, visibility: expert, default: 3.0, minimum: 0.0, maximum: 50.0}
   tolerance: {type: number, unit: m, visibility: expert, default: 0.001, minimum: 0.0, maximum: 0.1}
+  controller:
+    type: text
+    visibility: expert
+    default: proportional
+    choices: [proportional, trapezoid, arf]
+    description: "position controller: proportional (gain), trapezoid (the robot's native
+      profile: max_speed, acceleration) or arf (the synthesized controller named in arf)"
+  arf: {type: text, visibility: expert, default: position,
+        description: "name of the synthesized controller (proportional until there is one)"}
+  acceleration: {type: number, unit: m/s^2, visibility: expert, default: 1.0, minimum: 0.01,
+                 maximum: 20.0, description: "trapezoid: acceleration and deceleration"}
 ---
 name: move_to_rotational
 kind: move_to_rotational
@@ -85,3 +96,27 @@ parameters:
   seed: {type: number, unit: "-", visibility: expert, default: 0, minimum: 0, maximum: 1000000,
          description: "random generator seed (dimensionless): the same seed, the same steps"}
   frame: {type: frame, visibility: expert, default: world}
+---
+name: synthesize
+kind: synthesize
+description: >
+  Hold still while a position controller is synthesized from an identified model; the result
+  is published under a name that move-to skills can use (controller arf). The host raises
+  'synthesized' when it is ready, 'synthesis_failed' when it is not.
+parameters:
+  model: {type: text, visibility: required, description: "name of the identified model"}
+  controller: {type: text, visibility: required, description: "name to publish the controller under"}
+  u_max: {type: number, unit: m/s, default: 0.2, minimum: 0.001, maximum: 2.0,
+          description: "speed limit the controller may use (it saturates there)"}
+  x0_position: {type: number, unit: m, visibility: expert, default: 0.3, minimum: 0.001, maximum: 5.0,
+                description: "largest position error of a move the certificate covers"}
+  x0_velocity: {type: number, unit: m/s, visibility: expert, default: 0.2, minimum: 0.001, maximum: 10.0}
+  x0_acceleration: {type: number, unit: m/s^2, visibility: expert, default: 10.0, minimum: 0.001, maximum: 1000.0}
+  x0_jerk: {type: number, unit: m/s^3, visibility: expert, default: 100.0, minimum: 0.001, maximum: 100000.0}
+  rho: {type: number, unit: 1/s, visibility: expert, default: 150.0, minimum: 1.0, maximum: 1000.0,
+        description: "closed-loop poles have real parts of at least -rho/2"}
+  theta_max: {type: number, unit: 1/s, visibility: expert, default: 300.0, minimum: 0.0, maximum: 2000.0,
+              description: "pole cone: |Im| <= |Re| theta_max / rho; it must hold the servo's own
+                mode (about 60 degrees off the real axis on the profiles here: theta_max >= 2 rho)"}
+  gain: {type: number, unit: 1/s, visibility: expert, default: 2.0, minimum: 0.0, maximum: 50.0,
+         description: "holding the pose meanwhile"}
