@@ -6,12 +6,16 @@ import time
 from pathlib import Path
 from typing import Any
 
+import yaml
 from fastapi.testclient import TestClient
 
 from server.app import create_app
 from server.settings import Settings
 
 API = "/api/v1"
+PRESS_ON_PLATE = (
+    Path(__file__).resolve().parent.parent / "skill_library/programs/press_on_plate.yaml"
+)
 
 
 def data_client(data_dir: Path, robot: str = "ur5") -> TestClient:
@@ -44,3 +48,16 @@ def wait_quality(client: TestClient, run_id: str, timeout: float = 30.0) -> Any:
             return response.json()
         time.sleep(0.05)
     raise AssertionError(f"no quality record for run {run_id}")
+
+
+def press_part() -> dict[str, Any]:
+    """The example *press on plate* with two program parameters (its root skill's), force and
+    seconds, as an MES would store it."""
+    program: dict[str, Any] = yaml.safe_load(PRESS_ON_PLATE.read_text())
+    root = next(s for s in program["skills"] if s["name"] == program["root"]["skill"])
+    root["parameters"] = {
+        "force": {"type": "number", "unit": "N", "default": 10.0, "minimum": 0.0, "maximum": 50.0},
+        "seconds": {"type": "number", "unit": "s", "default": 2.0, "minimum": 0.0},
+    }
+    root["children"][2]["values"] = {"force": "$force", "seconds": "$seconds"}
+    return {**program, "name": "press part"}

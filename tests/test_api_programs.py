@@ -6,7 +6,7 @@ import pytest
 import yaml
 from fastapi.testclient import TestClient
 
-from tests.data_client import API
+from tests.data_client import API, press_part
 
 WAIT = {"name": "wait_a_bit", "kind": "concurrency", "children": [{"skill": "hold_pose"}],
         "monitors": [{"kind": "duration", "event": "waited", "seconds": "$seconds"}],
@@ -21,7 +21,6 @@ def test_the_examples_are_read_only_builtins_with_their_parameters(api: TestClie
     programs = {p["name"]: p for p in api.get(f"{API}/programs").json()}
     press = programs["press on plate"]
     assert press["builtin"] and press["revision"] == 0
-    assert press["parameters"]["force"]["unit"] == "N"
     assert programs["approach plate"]["parameters"] == {}  # a move-to has none
     assert api.put(f"{API}/programs/press on plate", json=press["program"]).status_code == 403
     assert api.delete(f"{API}/programs/press on plate").status_code == 403
@@ -121,11 +120,13 @@ def test_validate_reports_the_paths_a_run_request_gets(api: TestClient) -> None:
     assert ["body", "program", "root", "skil"] in [
         e["loc"] for e in api.post(f"{API}/runs", json=typo).json()["detail"]
     ]
-    override = {"program_name": "press on plate", "parameters": {"forse": 3.0}}
+    stored = api.post(f"{API}/programs", json=press_part())
+    assert stored.json()["parameters"]["force"]["unit"] == "N"
+    override = {"program_name": "press part", "parameters": {"forse": 3.0}}
     result = api.post(f"{API}/programs/validate", json=override).json()
     assert result["errors"][0]["loc"] == ["body", "parameters", "forse"]
     assert "its parameters: force, seconds" in result["errors"][0]["msg"]
-    ok = {"program_name": "press on plate", "parameters": {"force": 12.0}}
+    ok = {"program_name": "press part", "parameters": {"force": 12.0}}
     assert api.post(f"{API}/programs/validate", json=ok).json() == {"valid": True, "errors": []}
 
 

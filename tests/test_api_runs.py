@@ -16,7 +16,7 @@ from mcap.reader import make_reader
 
 from controlcore.runtime.run import RunRecord, RunStatus
 from server.store import Store
-from tests.data_client import API, RUN_DONE, data_client, wait_for, wait_quality
+from tests.data_client import API, RUN_DONE, data_client, press_part, wait_for, wait_quality
 
 HOLD = {"name": "hold_for", "kind": "concurrency", "children": [{"skill": "hold_pose"}],
         "parameters": {"seconds": {"type": "number", "default": 0.2, "minimum": 0.0}},
@@ -27,11 +27,12 @@ HOLD = {"name": "hold_for", "kind": "concurrency", "children": [{"skill": "hold_
 @pytest.fixture(scope="module")
 def pressed(api: TestClient) -> dict[str, Any]:
     """A run of the built-in press program with a 6 N force, and its quality record."""
-    body = {"program_name": "press on plate", "parameters": {"force": 6.0, "seconds": 1.0}}
+    assert api.post(f"{API}/programs", json=press_part()).status_code == 201
+    body = {"program_name": "press part", "parameters": {"force": 6.0, "seconds": 1.0}}
     response = api.post(f"{API}/runs", json=body)
     assert response.status_code == 201, response.text
     run = response.json()
-    assert run["program_name"] == "press on plate"
+    assert run["program_name"] == "press part"
     values = run["program"]["root"]["values"]
     assert values == {"force": 6.0, "seconds": 1.0}  # the snapshot carries the overrides
     return {"run": run, "quality": wait_quality(api, run["id"], timeout=60.0)}
@@ -40,7 +41,7 @@ def pressed(api: TestClient) -> dict[str, Any]:
 def test_a_stored_program_runs_with_its_parameters(pressed: dict[str, Any]) -> None:
     quality = pressed["quality"]
     assert quality["outcome"] == "pass" and quality["status"] == "succeeded"
-    assert quality["program_name"] == "press on plate"
+    assert quality["program_name"] == "press part"
     # pressing with 6 N along -z: the plate pushes back with about 6 N along +z at the end
     assert 5.0 < quality["peak_force"]["z"] < 30.0
     assert quality["peak_force"]["magnitude"] >= quality["peak_force"]["z"]
@@ -126,9 +127,9 @@ def test_the_current_run_shows_its_live_state(api: TestClient) -> None:
 @pytest.mark.parametrize(
     ("body", "loc"),
     [
-        ({"program_name": "press on plate", "parameters": {"forse": 1.0}},
+        ({"program_name": "press part", "parameters": {"forse": 1.0}},
          ["body", "parameters", "forse"]),
-        ({"program_name": "press on plate", "parameters": {"force": 500.0}},
+        ({"program_name": "press part", "parameters": {"force": 500.0}},
          ["body", "parameters", "force"]),
         ({"program_name": "approach plate", "parameters": {"speed": 1.0}},
          ["body", "parameters", "speed"]),
@@ -138,7 +139,7 @@ def test_the_current_run_shows_its_live_state(api: TestClient) -> None:
     ],
 )  # fmt: skip
 def test_a_bad_stored_run_request_names_the_field(
-    api: TestClient, body: dict[str, Any], loc: list[Any]
+    api: TestClient, pressed: dict[str, Any], body: dict[str, Any], loc: list[Any]
 ) -> None:
     response = api.post(f"{API}/runs", json=body)
     assert response.status_code == 422, response.text

@@ -3,8 +3,9 @@
 A program document's root is a use of a skill with values; the parameters that skill declares
 (through its prototype chain) are the program's parameters, with their types, units, ranges
 and defaults. A run or a job sets them with ``parameters: {name: value}``, which override the
-root's ``values`` before the program is checked, so ``{"force": 12.0}`` on *press on plate*
-presses with 12 N. A move-to program has no parameters.
+root's ``values`` before the program is checked: a root sequence that declares ``force`` and
+passes ``$force`` to its pressing child presses with 12 N for ``{"force": 12.0}``. A move-to
+program has no parameters.
 """
 
 from __future__ import annotations

@@ -58,9 +58,9 @@ class Recorder:
 
     def poll(self, runtime: Runtime) -> None:
         """Read the ring's new rows (records thread only)."""
-        if runtime is not self._runtime:  # a new cell: start from its current tick
+        if runtime is not self._runtime:  # a new cell: from the oldest row its ring holds
             self._discard()
-            self._runtime, self._count, self._last_t = runtime, runtime.telemetry.count, -np.inf
+            self._runtime, self._count, self._last_t = runtime, 0, -np.inf
             self._recent.clear()
             self._recent_rows = 0
         rows, self._count = runtime.telemetry.since(self._count)

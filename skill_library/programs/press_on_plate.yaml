@@ -19,12 +19,9 @@ skills:
     fails_on: [overload]
   - name: press_on_plate
     kind: sequence
-    parameters:  # the program's parameters (a run or an MES job sets them by name)
-      force: {type: number, unit: N, default: 10.0, minimum: 0.0, maximum: 50.0}
-      seconds: {type: number, unit: s, default: 2.0, minimum: 0.0, maximum: 60.0}
     children:
       - {skill: move_to, values: {position: [0.45, 0.0, 0.13]}}
       - {skill: move_into_contact, values: {direction: -z, speed: 0.02, contact_force: 2.0}}
-      - {skill: press_and_hold, values: {force: $force, seconds: $seconds}}
+      - {skill: press_and_hold, values: {force: 10.0}}
 root: {skill: press_on_plate}
 timeout: 60
