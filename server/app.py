@@ -15,22 +15,35 @@ from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
 
 import controlcore
-from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.runtime import Runtime
 from controlcore.sweep import JsonDirectoryStore
-from controlcore.synthesis.store import JsonControllerStore
 from server import errors
 from server.auth import authorize, document_security
 from server.broadcast import Broadcaster
+from server.data import DataServices
 from server.events import EventWatcher
 from server.hub import Hub
 from server.loop import ControlLoop
 from server.metrics import Metrics
 from server.metrics import router as metrics_router
 from server.observe import RequestObserver
-from server.routes import runs, safety, skills, stream, sweeps, system, tokens, tuning
+from server.routes import (
+    cell,
+    jobs,
+    programs,
+    recordings,
+    runs,
+    safety,
+    skills,
+    stream,
+    sweeps,
+    system,
+    tokens,
+    tuning,
+)  # fmt: skip
 from server.services import Services
 from server.settings import Settings
+from server.store.controllers import DatabaseControllerStore
 from server.sweeps import SweepService
 from server.tokens import TokenStore
 from server.tuning import TuningService
@@ -39,14 +52,6 @@ from server.viewer import SceneViewer
 log = logging.getLogger(__name__)
 
 API_PREFIX = "/api/v1"
-
-
-def cell_profile(settings: Settings) -> RobotProfile:
-    """The robot profile, at ``control_rate_hz`` when that setting overrides its rate."""
-    profile = load_profile(settings.robot)
-    if settings.control_rate_hz is not None:
-        profile = profile.model_copy(update={"control_rate_hz": settings.control_rate_hz})
-    return profile
 
 
 def open_tokens(settings: Settings) -> TokenStore:
@@ -70,10 +75,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         app.state.tokens = open_tokens(settings)
-        runtime = Runtime(cell_profile(settings))
-        loop = ControlLoop(runtime, settings.realtime_factor, priority=settings.loop_priority)
-        metrics = Metrics(loop.period)
-        loop.on_period = metrics.loop_period.observe
+        data = DataServices.open(settings)
+        runtime = data.cell.build_runtime()
+        metrics = Metrics(runtime.dt / settings.realtime_factor)
+
+        def make_loop(runtime: Runtime) -> ControlLoop:
+            loop = ControlLoop(runtime, settings.realtime_factor, priority=settings.loop_priority)
+            loop.on_period = metrics.loop_period.observe
+            return loop
+
+        loop = make_loop(runtime)
         viewer = (
             SceneViewer(runtime, settings.host, settings.viser_port) if settings.viewer else None
         )
@@ -81,10 +92,17 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         broadcaster = Broadcaster(
             runtime, hub, EventWatcher(runtime, loop, hub), settings.stream_backlog
         )
-        tuning = TuningService(lambda: app.state.services.runtime, hub,
-                               JsonControllerStore(settings.data_dir / "controllers"))  # fmt: skip
+        controllers = DatabaseControllerStore(
+            data.store.controllers, lambda: app.state.services.runtime.profile.name, "position"
+        )
+        tuning = TuningService(lambda: app.state.services.runtime, hub, controllers,
+                               models=data.store.models)  # fmt: skip
         sweeps = SweepService(JsonDirectoryStore(settings.data_dir / "sweeps"), workers=1)
-        services = Services(settings, runtime, loop, viewer, hub, broadcaster, tuning, sweeps)
+        services = Services(
+            settings=settings, runtime=runtime, loop=loop, viewer=viewer, hub=hub,
+            broadcaster=broadcaster, tuning=tuning, sweeps=sweeps, data=data,
+            make_loop=make_loop,
+        )  # fmt: skip
         metrics.watch(services)
         app.state.services, app.state.metrics = services, metrics
         # what start-up built lives as long as the app: keep it out of the cyclic collector,
@@ -92,6 +110,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         gc.collect()
         gc.freeze()
         loop.start()
+        data.start(services)
         tuning.start()
         producer = asyncio.create_task(broadcaster.run(), name="taskbench-stream")
         if viewer is not None:
@@ -108,11 +127,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             producer.cancel()
             with contextlib.suppress(asyncio.CancelledError):
                 await producer
-            loop.stop()
+            services.loop.stop()
             tuning.close()
             sweeps.close()
-            if viewer is not None:
-                viewer.stop()
+            data.stop()
+            if services.viewer is not None:
+                services.viewer.stop()
             gc.unfreeze()
 
     app = FastAPI(
@@ -140,6 +160,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(tuning.router, prefix=API_PREFIX)
     app.include_router(sweeps.router, prefix=API_PREFIX)
     app.include_router(tokens.router, prefix=API_PREFIX)
+    for data_router in (programs, cell, jobs, recordings):
+        app.include_router(data_router.router, prefix=API_PREFIX)
     app.include_router(metrics_router)
     web_dir = settings.web_dir
     if (web_dir / "index.html").is_file():

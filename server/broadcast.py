@@ -22,6 +22,7 @@ from controlcore.runtime.runtime import Runtime
 from server.events import EventWatcher
 from server.frames import SAMPLE_TOPICS, SampleParts, message_frame
 from server.hub import Hub
+from server.loop import ControlLoop
 
 log = logging.getLogger(__name__)
 
@@ -101,6 +102,11 @@ class Broadcaster:
         self.clients.add(client)
         self._changed.set()
         return client
+
+    def follow(self, runtime: Runtime, loop: ControlLoop) -> None:
+        """Stream from a new runtime and loop (the cell was rebuilt)."""
+        self.runtime = runtime
+        self.watcher.follow(runtime, loop)
 
     def unregister(self, client: Client) -> None:
         if client in self.clients:

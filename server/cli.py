@@ -26,6 +26,7 @@ def _serve(args: argparse.Namespace) -> int:
 
     from server.app import create_app
     from server.settings import Settings
+    from server.store import Store, StoreError
 
     overrides: dict[str, Any] = {
         key: value
@@ -50,6 +51,11 @@ def _serve(args: argparse.Namespace) -> int:
         return 2
     from server.logs import configure_logging
 
+    try:  # a database this version cannot use is refused before anything starts
+        Store.open(settings.data_dir).close()
+    except StoreError as exc:
+        print(f"taskbench: {exc}", file=sys.stderr)
+        return 2
     configure_logging(settings.log_format)
     print(f"taskbench: workbench  http://{settings.host}:{settings.port}/", flush=True)
     print(f"taskbench: API docs   http://{settings.host}:{settings.port}/docs", flush=True)

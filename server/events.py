@@ -35,6 +35,11 @@ class EventWatcher:
         self._last_scan = -float("inf")
         self._errors = loop.errors
 
+    def follow(self, runtime: Runtime, loop: ControlLoop) -> None:
+        """Watch a new runtime and loop (the cell was rebuilt); runs so far are not news."""
+        self.runtime, self.loop = runtime, loop
+        self.reset()
+
     def reset(self) -> None:
         """Forget what was seen: the next poll starts afresh (after nobody watched a while)."""
         self._primed = False

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from fastapi import Request
 
@@ -15,6 +17,9 @@ from server.sweeps import SweepService
 from server.tuning import TuningService
 from server.viewer import SceneViewer
 
+if TYPE_CHECKING:
+    from server.data import DataServices
+
 
 @dataclass
 class Services:
@@ -26,6 +31,18 @@ class Services:
     broadcaster: Broadcaster
     tuning: TuningService  # identification jobs and syntheses, on a thread of their own
     sweeps: SweepService  # transferability sweeps, on a worker beside the loop
+    data: DataServices  # persistence, programs, recordings, jobs (``PUT /cell`` swaps the
+    # runtime, loop and viewer above, so read them from here each time, not once)
+    make_loop: Callable[[Runtime], ControlLoop]  # a loop with the server's settings
+
+    def swap_runtime(self, runtime: Runtime) -> None:
+        """A new cell: the old loop stops, one for ``runtime`` starts, and the stream follows
+        (the caller holds the cell's lock; the 3D view is rebuilt by the caller)."""
+        self.loop.stop()
+        self.runtime = runtime
+        self.loop = self.make_loop(runtime)
+        self.broadcaster.follow(runtime, self.loop)
+        self.loop.start()
 
 
 def get_services(request: Request) -> Services:

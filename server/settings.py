@@ -72,10 +72,7 @@ class Settings(BaseSettings):
     @field_validator("robot")
     @classmethod
     def _known_robot(cls, value: str) -> str:
-        known = available_profiles()
-        if value not in known:
-            raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
-        return value
+        return known_robot(value)
 
     @field_validator("admin_token")
     @classmethod
@@ -92,3 +89,11 @@ class Settings(BaseSettings):
         if value is not None and abs(1000.0 / value - round(1000.0 / value)) > 1e-9:
             raise ValueError(f"1000 / {value} Hz is not a whole number of 1 kHz physics steps")
         return value
+
+
+def known_robot(value: str) -> str:
+    """``value`` if it names a robot profile; ValueError listing the known ones otherwise."""
+    known = available_profiles()
+    if value not in known:
+        raise ValueError(f"unknown robot profile {value!r}; known: {', '.join(known)}")
+    return value

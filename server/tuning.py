@@ -32,6 +32,7 @@ from controlcore.synthesis.service import JobStatus, SynthesisRequest, Synthesis
 from controlcore.synthesis.simulation import simulate_step
 from controlcore.synthesis.store import ControllerStore
 from server.hub import Hub
+from server.store.artifacts import ArtifactStore
 
 log = logging.getLogger(__name__)
 
@@ -72,9 +73,13 @@ class TuningService:
         hub: Hub,
         store: ControllerStore,
         synthesis_time_limit: float = 30.0,
+        models: ArtifactStore | None = None,
     ) -> None:
-        """runtime: the current runtime (the cell can be rebuilt, so it is looked up)."""
+        """runtime: the current runtime (the cell can be rebuilt, so it is looked up);
+        store: where synthesized controllers go; models: where identified models go when
+        their identification stops."""
         self._runtime = runtime
+        self.models = models
         self.hub = hub
         self.synthesis = SynthesisService(store, max_workers=1)
         self.time_limit = synthesis_time_limit
@@ -115,6 +120,12 @@ class TuningService:
             if ident.stopped is not None:
                 raise RuntimeStateError(f"identification {ident_id} has already stopped")
             ident.stopped = time.time()
+            if self.models is not None:
+                job, state = ident.job, ident.job.state().as_dict()
+                about = {"identification": ident.id, "model_name": job.spec.model,
+                         "error": state["signal"], "samples": state["samples"]}  # fmt: skip
+                self.models.put(ident.robot, job.spec.axis, model_dict(job.best() or job.model()),
+                                about)  # fmt: skip
             if self._host is not None:
                 self._host.jobs.pop(ident.job.spec.model, None)
                 if not self._host.jobs:
