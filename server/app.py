@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import dataclasses
 import gc
 import logging
 from collections.abc import AsyncIterator
@@ -44,7 +45,7 @@ from server.routes import (
 from server.services import Services
 from server.settings import Settings
 from server.store.controllers import DatabaseControllerStore
-from server.sweeps import SweepService
+from server.sweeps import SweepService, SweepStatus
 from server.tokens import TokenStore
 from server.tuning import TuningService
 from server.viewer import SceneViewer
@@ -97,7 +98,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
         tuning = TuningService(lambda: app.state.services.runtime, hub, controllers,
                                models=data.store.models)  # fmt: skip
-        sweeps = SweepService(JsonDirectoryStore(settings.data_dir / "sweeps"), workers=1)
+
+        def sweep_progress(status: SweepStatus) -> None:
+            hub.publish("sweep", {**dataclasses.asdict(status), "state": status.state.value})
+
+        sweeps = SweepService(JsonDirectoryStore(settings.data_dir / "sweeps"), workers=1,
+                              publish=sweep_progress)  # fmt: skip
         services = Services(
             settings=settings, runtime=runtime, loop=loop, viewer=viewer, hub=hub,
             broadcaster=broadcaster, tuning=tuning, sweeps=sweeps, data=data,

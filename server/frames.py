@@ -36,12 +36,13 @@ class SampleParts:
         self._parts: dict[str, dict[str, Any]] = {}
         self._encoded: dict[frozenset[str], str] = {}
 
-    def _run(self) -> dict[str, str | None] | None:
+    def _run(self) -> dict[str, Any] | None:
+        """The active run: id, status and the paths of its active skills, root first."""
         if self.run_id is None:
             return None
         if self._status is None:
             self._status = self.runtime.run(self.run_id).status.value
-        return {"id": self.run_id, "status": self._status}
+        return {"id": self.run_id, "status": self._status, "active": self.runtime.active_paths()}
 
     def _part(self, topic: str) -> dict[str, Any]:
         if topic not in self._parts:

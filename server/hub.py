@@ -18,7 +18,7 @@ from typing import Any, NamedTuple
 
 from controlcore.errors import UnknownNameError
 
-HUB_TOPICS = ("events", "identification", "synthesis")
+HUB_TOPICS = ("events", "identification", "synthesis", "sweep")
 
 
 class Message(NamedTuple):

@@ -68,8 +68,11 @@ class SweepService:
         store: SweepStore,
         workers: int = 1,
         backend: Callable[[], Backend] | None = None,
+        publish: Callable[[SweepStatus], None] | None = None,
     ) -> None:
+        """publish: called with every change of a sweep's status (e.g. onto the stream)."""
         self.store = store
+        self._publish = publish
         self._backend = backend or (lambda: LocalBackend(workers))
         self._lock = threading.Lock()  # guards _status and _stops
         self._status: dict[str, SweepStatus] = {}
@@ -117,7 +120,13 @@ class SweepService:
 
     def _set(self, sweep_id: str, **changes: object) -> None:
         with self._lock:
-            self._status[sweep_id] = dataclasses.replace(self._status[sweep_id], **changes)  # type: ignore[arg-type]
+            status = dataclasses.replace(self._status[sweep_id], **changes)  # type: ignore[arg-type]
+            self._status[sweep_id] = status
+        if self._publish is not None:
+            try:
+                self._publish(status)
+            except Exception:  # the sweep goes on whatever its observers do
+                log.exception("publishing the progress of sweep %s failed", sweep_id)
 
     def _work(self) -> None:
         while (item := self._queue.get()) is not None:

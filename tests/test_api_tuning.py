@@ -53,10 +53,13 @@ def test_an_identification_follows_the_watched_skill(client: TestClient) -> None
     assert started.status_code == 201, started.text
     ident = started.json()
     assert client.post(f"{API}/identifications", json={}).status_code == 409  # one at a time
-    with client.websocket_connect(f"{API}/stream?topics=identification") as ws:
+    with client.websocket_connect(f"{API}/stream?topics=identification,joints&rate=20") as ws:
         run = client.post(f"{API}/runs", json={"program": EXCITE}).json()
-        frame = ws.receive_json()
-        assert frame["type"] == "identification" and frame["data"]["id"] == ident["id"]
+        frames = [ws.receive_json() for _ in range(30)]
+    ident_frames = [f for f in frames if f["type"] == "identification"]
+    assert ident_frames and ident_frames[-1]["data"]["id"] == ident["id"]
+    active = [f["run"]["active"] for f in frames if f["type"] == "sample" and f["run"]]
+    assert ["program.root", "program.root.children[0]"] in [a[:2] for a in active]
     url = f"{API}/identifications/{ident['id']}"
     state = until(client, url, lambda s: s["samples"] > 300 and s["error"] is not None)
     assert state["model"]["poles"] and state["axis"] == "z"
@@ -103,9 +106,12 @@ def test_a_sweep_runs_and_reports(client: TestClient) -> None:
     bad = client.post(f"{API}/sweeps", json={**spec, "grid": {"robots": ["ur5"],
                                                               "stiffness": [-1]}})  # fmt: skip
     assert bad.status_code == 422 and "grid" in bad.json()["detail"][0]["loc"]
-    started = client.post(f"{API}/sweeps", json=spec)
-    assert started.status_code == 201, started.text
-    sweep_id = started.json()["id"]
+    with client.websocket_connect(f"{API}/stream?topics=sweep") as ws:
+        started = client.post(f"{API}/sweeps", json=spec)
+        assert started.status_code == 201, started.text
+        sweep_id = started.json()["id"]
+        frame = ws.receive_json()  # its progress is on the stream
+    assert frame["type"] == "sweep" and frame["data"]["id"] == sweep_id
     done = until(client, f"{API}/sweeps/{sweep_id}",
                  lambda s: s["state"] in ("finished", "failed", "cancelled"), 120.0)  # fmt: skip
     assert done["state"] == "finished" and done["done"] == done["total"] == 1
