@@ -64,7 +64,12 @@ def ensure_environment() -> None:
     pip = [BIN / "python", "-m", "pip", "--disable-pip-version-check", "-q"]
     run(*pip, "install", "-c", "constraints.txt", "-e", ".[dev,bench,ray]")
     say("compiling the solver kernels (once; cached for every later start)")
-    run(BIN / "python", "-c", "from controlcore.runtime import Runtime; Runtime('ur5')")
+    run(
+        BIN / "python",
+        "-c",
+        "from controlcore.runtime import Runtime; Runtime('ur5').step(); "
+        "from controlcore.identification.kernel import warm_up; warm_up()",
+    )
     STAMP.write_text(wanted)
 
 

@@ -22,6 +22,7 @@ import numpy as np
 from controlcore.controllers.arf import ArfController
 from controlcore.errors import RuntimeStateError, UnknownNameError
 from controlcore.identification.job import IdentificationJob, IdentificationSpec, model_dict
+from controlcore.identification.kernel import warm_up
 from controlcore.identification.modal import ModalModel
 from controlcore.runtime.runtime import Runtime
 from controlcore.runtime.tuning import TuningHost
@@ -204,6 +205,7 @@ class TuningService:
         return self._host
 
     def _run(self) -> None:
+        warm_up()  # the filter's kernels, compiled here rather than in the first poll
         while not self._stop.wait(POLL_S):
             try:
                 self._poll()

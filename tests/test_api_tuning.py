@@ -17,7 +17,7 @@ EXCITE = {"kind": "program", "name": "excite", "skills": [
     {"name": "excite_z", "kind": "concurrency", "children": [
         {"skill": "excite", "priority": 0, "values": {"axis": "z", "speed": 0.05}},
         {"skill": "hold_pose", "priority": 1}],
-     "monitors": [{"kind": "duration", "event": "enough", "seconds": 6.0}],
+     "monitors": [{"kind": "duration", "event": "enough", "seconds": 15.0}],
      "ends_on": ["enough"]}], "root": {"skill": "excite_z"}}  # fmt: skip
 # a velocity model like the UR5's servo (8 Hz, damping 0.6, with its delay as a real pole)
 MODEL = {"pairs": [[-23.8, 39.4]], "reals": [-60.2], "b": [-94.5, 14.1, 109.6], "d": 0.0}
@@ -55,11 +55,18 @@ def test_an_identification_follows_the_watched_skill(client: TestClient) -> None
     assert client.post(f"{API}/identifications", json={}).status_code == 409  # one at a time
     with client.websocket_connect(f"{API}/stream?topics=identification,joints&rate=20") as ws:
         run = client.post(f"{API}/runs", json={"program": EXCITE}).json()
-        frames = [ws.receive_json() for _ in range(30)]
-    ident_frames = [f for f in frames if f["type"] == "identification"]
-    assert ident_frames and ident_frames[-1]["data"]["id"] == ident["id"]
-    active = [f["run"]["active"] for f in frames if f["type"] == "sample" and f["run"]]
-    assert ["program.root", "program.root.children[0]"] in [a[:2] for a in active]
+        ident_frames: list[dict[str, Any]] = []
+        active: list[list[str]] = []
+        for _ in range(600):  # 30 s at most
+            frame = ws.receive_json()
+            if frame["type"] == "identification":
+                ident_frames.append(frame)
+            elif frame["type"] == "sample" and frame["run"] is not None:
+                active.append(frame["run"]["active"][:2])
+            if ident_frames and active:
+                break
+    assert ident_frames[-1]["data"]["id"] == ident["id"]
+    assert active[-1] == ["program.root", "program.root.children[0]"]  # the excitation skill
     url = f"{API}/identifications/{ident['id']}"
     state = until(client, url, lambda s: s["samples"] > 300 and s["error"] is not None)
     assert state["model"]["poles"] and state["axis"] == "z"

@@ -115,3 +115,10 @@ def ekf_step(
     theta[:] = z[n:]
     P[:, :] = Pn
     return innovation, OK
+
+
+def warm_up() -> None:
+    """Compile (or load from the cache) the kernels now, not at an identification's first
+    sample."""
+    x, theta, P = np.zeros(3), np.array([-1.0, 1.0, -1.0, 1.0, 1.0, 1.0, 0.0]), np.eye(10)
+    ekf_step(x, theta, P, 0.0, 1.0, 0.0, 0.01, 1, 1, 0.1, 1.0, 1e8, False, True)

@@ -117,6 +117,7 @@ class Runtime:
             self.kinematics.upper, self.cell_spec.table.top_height,
             list(self.cell.cell_model.joint_names),
         )  # fmt: skip
+        self.safety.check(0.0, self._measurement.q, np.zeros(6), np.zeros(3))  # compiled now
         self._idle_fault: Fault | None = None  # reported once while no run is active
         self._watch: str | None = None  # see watch()
         self.board = Board()  # shared with the hosts of the runs (identification, synthesis)
