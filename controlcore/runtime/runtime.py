@@ -227,9 +227,9 @@ class Runtime:
     def report_stall(self, seconds: float) -> None:
         """The caller could not run the tick for ``seconds`` of wall clock (control thread):
         the robot would have run on stale commands, so the active run faults past the
-        watchdog."""
+        watchdog (idle, the robot holds still: nothing to fault)."""
         cycles = seconds / self.dt
-        if cycles >= self.safety.config.watchdog_cycles:
+        if self._active is not None and cycles >= self.safety.config.watchdog_cycles:
             self._fault(
                 Fault(FaultKind.COMMAND_STALE, f"no new command for {seconds * 1e3:.0f} ms "
                                                f"({cycles:.0f} cycles)"),
@@ -441,7 +441,7 @@ class Runtime:
             for start in list(self._pending):
                 self._cancel_pending(_Stop(start.run_id, f"cancelled: {fault}"))
         if active is None:
-            if fault != self._idle_fault:
+            if self._idle_fault is None or fault.kind is not self._idle_fault.kind:
                 self._idle_fault = fault
                 self.safety.record(self._measurement.t, fault, None)
                 log.warning("safety: %s", fault)
