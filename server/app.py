@@ -96,8 +96,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         controllers = DatabaseControllerStore(
             data.store.controllers, lambda: app.state.services.runtime.profile.name, "position"
         )
-        tuning = TuningService(lambda: app.state.services.runtime, hub, controllers,
-                               models=data.store.models)  # fmt: skip
+        tuning = TuningService(
+            lambda: app.state.services.runtime, hub, controllers,
+            models=data.store.models, applied=data.store.controllers,
+        )  # fmt: skip
 
         def sweep_progress(status: SweepStatus) -> None:
             hub.publish("sweep", {**dataclasses.asdict(status), "state": status.state.value})

@@ -38,6 +38,7 @@ from server.store.artifacts import ArtifactStore
 log = logging.getLogger(__name__)
 
 POLL_S = 0.2  # a reading five times a second
+APPLIED = "applied"  # the axis tag of applied controllers in the controller store
 
 
 @dataclass
@@ -75,12 +76,15 @@ class TuningService:
         store: ControllerStore,
         synthesis_time_limit: float = 30.0,
         models: ArtifactStore | None = None,
+        applied: ArtifactStore | None = None,
     ) -> None:
         """runtime: the current runtime (the cell can be rebuilt, so it is looked up);
         store: where synthesized controllers go; models: where identified models go when
-        their identification stops."""
+        their identification stops; applied: where applied controllers are kept by name, so
+        that they are published again after a restart or a new cell of the same robot."""
         self._runtime = runtime
         self.models = models
+        self.applied = applied
         self.hub = hub
         self.synthesis = SynthesisService(store, max_workers=1)
         self.time_limit = synthesis_time_limit
@@ -186,7 +190,12 @@ class TuningService:
         """Publish the controller under ``name``: move-to skills with ``controller: arf`` and
         ``arf: name`` load it from their next entry."""
         result = self.result(synthesis_id)
-        self._runtime().board.publish_controller(name, result.to_dict())
+        runtime = self._runtime()
+        runtime.board.publish_controller(name, result.to_dict())
+        if self.applied is not None:
+            about = {"name": name, "synthesis": synthesis_id}
+            self.applied.put(runtime.profile.name, APPLIED, result.to_dict(), about,
+                             f"{APPLIED}-{name}")  # fmt: skip
         with self._lock:
             self._syntheses[synthesis_id].applied_as.append(name)
         return result
@@ -202,9 +211,19 @@ class TuningService:
         """The tuning host of the current runtime (a new one after the cell was rebuilt)."""
         if self._host is None or self._host.runtime is not runtime:
             self._host = TuningHost(runtime, self.synthesis, self.time_limit)
+            self._republish(runtime)
         return self._host
 
+    def _republish(self, runtime: Runtime) -> None:
+        """The controllers applied before for this robot, on the new runtime's board."""
+        if self.applied is None:
+            return
+        for artifact in reversed(self.applied.find(runtime.profile.name, APPLIED)):
+            runtime.board.publish_controller(str(artifact.metadata["name"]), artifact.data)
+
     def _run(self) -> None:
+        with self._lock:
+            self._host_for(self._runtime())  # applied controllers published from the start
         warm_up()  # the filter's kernels, compiled here rather than in the first poll
         while not self._stop.wait(POLL_S):
             try:

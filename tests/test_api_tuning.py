@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -127,3 +128,17 @@ def test_a_sweep_runs_and_reports(client: TestClient) -> None:
     assert table["robots"] == ["ur5"] and table["cells"][0][0]["value"] > 5.0  # pressed 10 N
     assert client.post(f"{API}/sweeps/{sweep_id}/cancel").status_code == 409
     assert client.get(f"{API}/sweeps/nope").status_code == 404
+
+
+def test_applied_controllers_come_back_after_a_restart(tmp_path: Path) -> None:
+    with admin_client(app_settings(tmp_path)) as first:
+        sid = first.post(f"{API}/syntheses", json={"model": MODEL}).json()["id"]
+        until(first, f"{API}/syntheses/{sid}", lambda s: s["state"] == "succeeded", 120.0)
+        assert first.post(f"{API}/syntheses/{sid}/apply", json={"name": "lift"}).is_success
+    with admin_client(app_settings(tmp_path)) as second:  # the same data directory
+        board = second.app.state.services.runtime.board  # type: ignore[attr-defined]
+        end = time.monotonic() + 10.0
+        while board.controller("lift") is None and time.monotonic() < end:
+            time.sleep(0.05)  # published by the tuning thread as it starts
+        stored = board.controller("lift")
+    assert stored is not None and stored["u_max"] == pytest.approx(0.2)
