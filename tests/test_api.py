@@ -77,7 +77,7 @@ def test_stream_frames_follow_a_running_program(client: TestClient) -> None:
     run_id = client.post("/api/v1/runs", json=elsewhere).json()["id"]  # away from where it is
     with client.websocket_connect("/api/v1/stream?rate=100") as ws:
         frames = samples(ws, 10)
-    running = [f for f in frames if f["run"] == {"id": run_id, "status": "running"}]
+    running = [f for f in frames if f["run"] == {"id": run_id, "status": "running", "active": []}]
     # the solve report shows how well each constraint is met (from the run's first solve on)
     solved = [f for f in running if f["constraints"]]
     assert solved

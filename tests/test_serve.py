@@ -87,7 +87,7 @@ def test_a_rest_run_completes_while_the_websocket_streams(served: tuple[int, int
             if run["status"] != "queued" and run["status"] != "running":
                 break
     assert run["status"] == "succeeded", run
-    assert any(f["run"] == {"id": run_id, "status": "running"} for f in frames)
+    assert any(f["run"] == {"id": run_id, "status": "running", "active": []} for f in frames)
     times = [f["t"] for f in frames]
     assert times == sorted(times) and len(frames) >= 10
 
