@@ -1,6 +1,7 @@
 """The workbench page in headless Chromium against a real server: a new user builds "move into
 contact, then push 20 N" from the palette, saves it, runs it on the UR5 and watches the band;
-a bad value is shown at its field; the runs page; the layout at two screen sizes.
+a bad value is shown at its field; the runs page; the layout at two screen sizes; a controller
+synthesized and applied; an identification while the excitation runs; a one-cell sweep.
 
 The journey's steps share one page and run in file order; each step writes a screenshot to
 tests/artifacts/browser/.
@@ -8,6 +9,7 @@ tests/artifacts/browser/.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -20,6 +22,15 @@ from tests.browser_support import ARTIFACTS, Workbench, chromium_path, serve
 from tests.test_serve import ROOT
 
 TIMEOUT_MS = 30_000
+# a velocity model like the UR5's servo (8 Hz, damping 0.6, with its delay as a real pole)
+UR5_MODEL = {"pairs": [[-23.8, 39.4]], "reals": [-60.2], "b": [-94.5, 14.1, 109.6], "d": 0.0}
+ONE_CELL_SWEEP = {
+    "kind": "sweep", "name": "one cell",
+    "program": {"name": "press_on_plate", "overrides": {"press_and_hold": {"seconds": 0.5}}},
+    "grid": {"robots": ["ur5"], "stiffness": [10800.0],
+             "variants": {"ppc": {"push": {"controller": "ppc"}}}},
+    "max_time": 15.0,
+}  # fmt: skip
 
 
 @pytest.fixture(scope="module")
@@ -253,15 +264,70 @@ def test_a_yaml_program_imports_into_the_tree_and_exports_again(page: Page) -> N
     assert root_children[2].values == {"force": 10.0}
 
 
-def test_identification_and_synthesis_say_when_the_server_lacks_them(
+def test_a_controller_is_synthesized_from_a_model_and_applied(page: Page) -> None:
+    page.click(".subtabs button[data-panel=synthesis]")
+    page.select_option("#synth-source", "model")
+    page.fill("#synth-model", json.dumps(UR5_MODEL))
+    page.click("#synth-start")
+    state = page.locator("#synth-state")
+    expect(state).to_have_attribute("data-state", "succeeded", timeout=60_000)
+    page.wait_for_function("document.querySelector('#plot-step').dataset.points > 20")
+    assert page.locator("#synth-steps li.feasible").count() >= 1
+    expect(page.locator("#synth-result")).to_contain_text("acceptance passed")
+    page.fill("#synth-apply-name", "z_arf")
+    page.click("#synth-apply")
+    expect(page.locator("#synth-usage")).to_contain_text("arf: z_arf")
+    shot(page, "11-synthesis")
+
+
+def test_the_model_error_of_an_identification_grows_while_the_excitation_runs(
     page: Page, bench: Workbench
 ) -> None:
-    for panel, path in (("identification", "/identifications"), ("synthesis", "/syntheses")):
-        page.click(f".subtabs button[data-panel={panel}]")
-        note = page.locator(f"#{panel}-note")
-        if bench.has(path):
-            expect(note).to_be_hidden()
-        else:
-            expect(note).to_contain_text("not available on this server")
-    shot(page, "11-identification")
+    page.click(".subtabs button[data-panel=identification]")
+    page.fill("#ident-watch", "excite_z")
+    page.click("#ident-start")
+    expect(page.locator("#ident-facts")).to_have_attribute("data-state", "running")
+    page.set_input_files("#program-import", str(ROOT / "skill_library/programs/excite_z.yaml"))
+    expect(page.locator("#program-name")).to_have_value("excite z")
+    page.click("#run-start")
+    page.wait_for_function("document.querySelector('#plot-model-error').dataset.points > 2")
+    first = points(page, "plot-model-error")
+    page.wait_for_function(
+        f"document.querySelector('#plot-model-error').dataset.points > {first + 3}"
+    )
+    assert points(page, "plot-poles") == 3  # one pole pair and one real pole
+    assert int(page.get_attribute("#plot-poles", "data-trail") or "0") > 0
+    assert points(page, "plot-p-norm") >= points(page, "plot-model-error")
+    shot(page, "12-identification")
+    page.click("#run-stop")
+    page.click("#ident-stop")
+    expect(page.locator("#ident-facts")).to_have_attribute("data-state", "stopped")
+    listed = bench.api("/identifications")
+    assert isinstance(listed, list) and listed[-1]["state"] == "stopped"
+    # the stopped identification is offered as the source of a synthesis
+    page.click(".subtabs button[data-panel=synthesis]")
+    expect(page.locator("#synth-source-ident")).to_contain_text(listed[-1]["id"])
     page.click(".subtabs button[data-panel=plots]")
+
+
+def test_a_sweep_runs_and_its_report_shows_the_cell(page: Page) -> None:
+    page.click("#tab-sweeps")
+    page.fill("#sweep-spec", yaml.safe_dump(ONE_CELL_SWEEP))
+    page.click("#sweep-start")
+    entry = page.locator("#sweep-list li[data-sweep]").first
+    expect(entry).to_have_attribute("data-state", "finished", timeout=60_000)
+    expect(entry.locator("progress")).to_have_attribute("value", "1")
+    table = page.locator(".sweep-table[data-variant=ppc] table")
+    expect(table).to_be_visible()
+    cell = table.locator("td.cell[data-robot=ur5]")
+    expect(cell).to_have_count(1)
+    value = cell.inner_text()
+    assert value.replace("*", "").replace(".", "").isdigit(), value  # a settle time [s]
+    cell.click()
+    detail = page.locator("#sweep-detail")
+    expect(detail).to_contain_text("ur5 · ppc · plate 10,800 N/m")
+    expect(detail).to_contain_text("no recording")
+    page.select_option("#sweep-metric", "peak_force")
+    expect(page.locator("#sweep-tables")).to_contain_text("peak_force [N]")
+    shot(page, "13-sweep")
+    page.click("#tab-workbench")

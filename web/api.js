@@ -93,6 +93,7 @@ export async function loadFeatures() {
     recording: has("/runs/{run_id}/recording.csv"),
     identifications: has("/identifications"),
     syntheses: has("/syntheses"),
+    sweeps: has("/sweeps", "post"),
   };
 }
 
@@ -147,17 +148,31 @@ async function requestBody(path, read) {
   return read(response);
 }
 
-export const analysis = {
-  identifications: () => get("/identifications"),
-  startIdentification: (body) => post("/identifications", body),
-  syntheses: () => get("/syntheses"),
-  startSynthesis: (body) => post("/syntheses", body),
-  applySynthesis: (id) => post(`/syntheses/${q(id)}/apply`),
+export const identifications = {
+  list: () => get("/identifications"),
+  get: (id, history = false) => get(`/identifications/${q(id)}${history ? "?history=true" : ""}`),
+  start: (body) => post("/identifications", body), // {model, axis, watch, pairs, reals, ...}
+  stop: (id) => post(`/identifications/${q(id)}/stop`),
+};
+
+export const syntheses = {
+  list: () => get("/syntheses"),
+  get: (id) => get(`/syntheses/${q(id)}`), // with `result` once succeeded
+  start: (body) => post("/syntheses", body), // {identification | model, u_max, x0_box, rho, theta_max}
+  cancel: (id) => post(`/syntheses/${q(id)}/cancel`),
+  apply: (id, name) => post(`/syntheses/${q(id)}/apply`, { name }),
+};
+
+export const sweeps = {
+  start: (spec) => post("/sweeps", spec), // a sweep document (kind: sweep)
+  get: (id) => get(`/sweeps/${q(id)}`),
+  cancel: (id) => post(`/sweeps/${q(id)}/cancel`),
+  report: (id, metric) => get(`/sweeps/${q(id)}/report?metric=${q(metric)}`),
 };
 
 export const STREAM_TOPICS = [
   "joints", "tool", "wrench", "constraints", "band", "monitors", "identification", "synthesis",
-  "events",
+  "sweep", "events",
 ];
 
 // The live stream: calls onFrame(frame) per JSON frame, onState("open" | "closed") on changes,

@@ -1,17 +1,19 @@
 // The workbench page: builds the views and wires them to the server's public REST and
 // WebSocket API (all calls are in api.js).
 
-import { AnalysisPanels } from "./analysis.js";
 import { ApiError, auth, loadFeatures, openStream, skills, system } from "./api.js";
 import { $, fmt } from "./dom.js";
 import { Editor } from "./editor.js";
 import { PropertiesForm } from "./forms.js";
 import { Library } from "./library.js";
 import { forceTarget, LivePlots } from "./live.js";
+import { IdentificationPanel } from "./identification.js";
 import { Palette } from "./palette.js";
 import { RunPanel } from "./runpanel.js";
 import { RunsPage } from "./runs.js";
 import { Storage } from "./storage.js";
+import { SweepsView } from "./sweeps.js";
+import { SynthesisPanel } from "./synthesis.js";
 import { TreeView } from "./tree.js";
 
 let messageTimer = null;
@@ -106,7 +108,9 @@ async function main() {
     onRunStarted: () => live.clear(),
   });
   const storage = new Storage({ editor, library, features, runPanel, message, reloadLibrary });
-  const analysis = new AnalysisPanels(features, message);
+  const synthesis = new SynthesisPanel(features, message);
+  const identification = new IdentificationPanel(features, message, (ident) => synthesis.setIdentification(ident));
+  const sweepsView = new SweepsView(features, message);
   const runsPage = new RunsPage(features, message);
 
   const name = $("program-name");
@@ -133,6 +137,7 @@ async function main() {
     document.body.dataset.view = view;
     $("view-workbench").hidden = view !== "workbench";
     $("view-runs").hidden = view !== "runs";
+    $("view-sweeps").hidden = view !== "sweeps";
     if (view === "runs") runsPage.load();
   });
   tabs(".subtabs [role=tab]", "panel", (panel) => {
@@ -141,6 +146,7 @@ async function main() {
 
   await runPanel.loadCell(status);
   await storage.refreshList();
+  if (features.identifications) await identification.load();
   let opened = false;
   openStream({
     rate: 30,
@@ -157,8 +163,9 @@ async function main() {
         live.onFrame(frame);
         runPanel.onFrame(frame);
       } else if (type === "events") runPanel.onEvent(frame);
-      else if (type === "identification") analysis.identification(frame);
-      else if (type === "synthesis") analysis.synthesis(frame);
+      else if (type === "identification") identification.onFrame(frame);
+      else if (type === "synthesis") synthesis.onFrame(frame);
+      else if (type === "sweep") sweepsView.onFrame(frame);
     },
   });
   document.body.dataset.ready = "true";

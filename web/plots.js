@@ -211,18 +211,31 @@ export class CurvePlot extends TimePlot {
   }
 }
 
-// Points in the complex plane with the unit circle (discrete-time poles).
+// Points in the complex plane: the current poles as crosses, earlier ones (a trajectory) as
+// fading dots. plane "z" draws the unit circle (discrete time), plane "s" the imaginary axis
+// with the view fitted to the poles (continuous time, 1/s).
 export class PolePlot extends Canvas {
-  constructor(canvas, options = {}) {
+  constructor(canvas, { plane = "z", ...options } = {}) {
     super(canvas, { xunit: "Re", ...options });
+    this.plane = plane;
     this.poles = [];
+    this.trail = [];
     this.canvas.dataset.points = "0";
   }
 
-  set(poles) {
-    this.poles = poles; // [[re, im], ...]
+  // poles: [[re, im], ...]; trail: earlier pole sets, oldest first.
+  set(poles, trail = []) {
+    this.poles = poles;
+    this.trail = trail;
     this.canvas.dataset.points = String(poles.length);
+    this.canvas.dataset.trail = String(trail.length);
     this.request();
+  }
+
+  range() {
+    const all = [...this.poles, ...this.trail.flat()];
+    if (this.plane === "z") return Math.max(1.1, ...all.map(([re, im]) => Math.hypot(re, im) * 1.1));
+    return Math.max(1, ...all.map(([re, im]) => Math.max(Math.abs(re), Math.abs(im)) * 1.15));
   }
 
   draw() {
@@ -233,14 +246,22 @@ export class PolePlot extends Canvas {
     box.left = cx - size / 2;
     box.right = cx + size / 2;
     box.bottom = box.top + size;
-    const r = Math.max(1.1, ...this.poles.map(([re, im]) => Math.hypot(re, im) * 1.1));
-    const { sx, sy } = this.axes(g, box, [-r, r], [-r, r], w);
+    const r = this.range();
+    const x0 = -r;
+    const x1 = this.plane === "s" ? r * 0.15 : r;
+    const half = (x1 - x0) / 2;
+    const { sx, sy } = this.axes(g, box, [x0, x1], [-half, half], w);
     g.strokeStyle = "#9aa7b4";
     g.setLineDash([4, 3]);
     g.beginPath();
-    g.ellipse(sx(0), sy(0), sx(1) - sx(0), sy(0) - sy(1), 0, 0, 2 * Math.PI);
+    if (this.plane === "z") g.ellipse(sx(0), sy(0), sx(1) - sx(0), sy(0) - sy(1), 0, 0, 2 * Math.PI);
+    else (g.moveTo(sx(0), box.top), g.lineTo(sx(0), box.bottom));
     g.stroke();
     g.setLineDash([]);
+    this.trail.forEach((set, i) => {
+      g.fillStyle = `rgba(31, 111, 178, ${0.08 + (0.5 * (i + 1)) / this.trail.length})`;
+      for (const [re, im] of set) g.fillRect(sx(re) - 1.5, sy(im) - 1.5, 3, 3);
+    });
     g.strokeStyle = "#c0392b";
     g.lineWidth = 2;
     for (const [re, im] of this.poles) {

@@ -195,15 +195,12 @@ export class RunPanel {
     this.log.fromStream(frame, this.run && this.run.id);
   }
 
-  // A sample frame: which skills are active (their constraints, monitors and bands carry the
-  // skills' paths).
+  // A sample frame: which skills are active. run.active lists the active nodes' planner
+  // paths, root first ("program.root.children[1]"); nodes inside a skill's own structure map
+  // to the tree node of that skill.
   onFrame(frame) {
     if (!this.run || !frame.run || frame.run.id !== this.run.id) return;
-    const paths = [
-      ...(frame.constraints || []).map((c) => c.name),
-      ...(frame.monitors || []).map((m) => m.path.replace(/\.monitors\[\d+\]$/, "")),
-      ...(frame.bands || []).map((b) => b.path),
-    ].map((p) => p.replace(/^program\./, ""));
+    const paths = (frame.run.active || []).map((p) => p.replace(/^program\./, ""));
     const byPath = Object.entries(this.index).map(([id, where]) => [where.path, id]);
     const active = new Set();
     let current = null;
