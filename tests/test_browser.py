@@ -312,7 +312,7 @@ def test_the_model_error_of_an_identification_grows_while_the_excitation_runs(
 
 def test_a_sweep_runs_and_its_report_shows_the_cell(page: Page) -> None:
     page.click("#tab-sweeps")
-    page.fill("#sweep-spec", yaml.safe_dump(ONE_CELL_SWEEP))
+    page.fill("#sweep-spec", yaml.safe_dump(ONE_CELL_SWEEP, sort_keys=False))
     page.click("#sweep-start")
     entry = page.locator("#sweep-list li[data-sweep]").first
     expect(entry).to_have_attribute("data-state", "finished", timeout=60_000)
@@ -327,7 +327,7 @@ def test_a_sweep_runs_and_its_report_shows_the_cell(page: Page) -> None:
     detail = page.locator("#sweep-detail")
     expect(detail).to_contain_text("ur5 · ppc · plate 10,800 N/m")
     expect(detail).to_contain_text("no recording")
+    shot(page, "13-sweep")
     page.select_option("#sweep-metric", "peak_force")
     expect(page.locator("#sweep-tables")).to_contain_text("peak_force [N]")
-    shot(page, "13-sweep")
     page.click("#tab-workbench")

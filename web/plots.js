@@ -258,6 +258,10 @@ export class PolePlot extends Canvas {
     else (g.moveTo(sx(0), box.top), g.lineTo(sx(0), box.bottom));
     g.stroke();
     g.setLineDash([]);
+    g.save();
+    g.beginPath();
+    g.rect(box.left, box.top, box.right - box.left, box.bottom - box.top);
+    g.clip();
     this.trail.forEach((set, i) => {
       g.fillStyle = `rgba(31, 111, 178, ${0.08 + (0.5 * (i + 1)) / this.trail.length})`;
       for (const [re, im] of set) g.fillRect(sx(re) - 1.5, sy(im) - 1.5, 3, 3);
@@ -274,5 +278,6 @@ export class PolePlot extends Canvas {
       g.lineTo(x - 4, y + 4);
       g.stroke();
     }
+    g.restore();
   }
 }

@@ -61,7 +61,7 @@ export class SweepsView {
       const started = await sweeps.start(spec);
       this.track(started);
       this.select(started.id);
-      this.message(`Sweep ${started.id} started: ${started.total} cells`, "ok");
+      this.message(`Sweep ${started.id} started: ${started.total} cell${started.total === 1 ? "" : "s"}`, "ok");
     } catch (err) {
       this.message(`Sweep not started: ${errorText(err)}`, "error");
     }

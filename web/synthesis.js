@@ -134,7 +134,7 @@ export class SynthesisPanel {
     const result = s && s.result;
     const step = result && result.step_response;
     $("synth-result").textContent = result
-      ? `δ = ${fmt(result.delta, 4)} · settles in ${step.settle_s != null ? `${fmt(step.settle_s, 3)} s` : "–"} · overshoot ${step.overshoot != null ? `${fmt(step.overshoot * 100, 1)} %` : "–"} · ${result.acceptance.passed ? "acceptance passed" : "acceptance FAILED"}`
+      ? `· settles in ${step.settle_s != null ? `${fmt(step.settle_s, 3)} s` : "–"} · overshoot ${step.overshoot != null ? `${fmt(step.overshoot * 100, 1)} %` : "–"} · ${result.acceptance.passed ? "acceptance passed" : "acceptance FAILED"}`
       : "";
     const name = $("synth-apply-name").value.trim();
     $("synth-apply").disabled = !(s && s.state === "succeeded" && /^[a-z][a-z0-9_]{0,63}$/.test(name));
