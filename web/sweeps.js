@@ -11,6 +11,7 @@ import { load } from "./vendor/js-yaml.mjs";
 
 const FINAL = ["finished", "cancelled", "failed"];
 const HAS_REPORT = ["finished", "cancelled"];
+const QUIET_MS = 3000;
 
 export const EXAMPLE = `# Press 10 N on two plates with two robots, PPC against the impedance baseline.
 kind: sweep
@@ -36,6 +37,7 @@ export class SweepsView {
     this.sweeps = new Map(); // id -> progress {id, name, state, done, total, last_cell, error}
     this.selected = null;
     this.report = null;
+    this.timers = new Map(); // id -> timeout of the fallback poll
     $("sweep-spec").value = EXAMPLE;
     $("sweep-start").disabled = !features.sweeps;
     $("sweep-start").addEventListener("click", () => this.start());
@@ -96,8 +98,17 @@ export class SweepsView {
     const before = this.sweeps.get(progress.id);
     this.sweeps.set(progress.id, progress);
     this.renderList();
+    this.watch(progress.id);
     const ended = FINAL.includes(progress.state) && !(before && FINAL.includes(before.state) && this.report && this.report.sweep_id === progress.id);
     if (progress.id === this.selected && ended) this.loadReport();
+  }
+
+  // The stream carries a sweep's progress when a cell ends; a sweep whose frames came before
+  // the page knew its id (or that the socket missed) is asked for again after a quiet while.
+  watch(id) {
+    clearTimeout(this.timers.get(id));
+    if (FINAL.includes(this.sweeps.get(id).state)) return;
+    this.timers.set(id, setTimeout(() => sweeps.get(id).then((p) => this.track(p)).catch(() => this.watch(id)), QUIET_MS));
   }
 
   select(id) {
