@@ -91,11 +91,38 @@ class SweepService:
         return sweep_id
 
     def progress(self, sweep_id: str) -> SweepStatus:
+        """The status of a sweep of this process, or of one stored before (a restart)."""
         with self._lock:
             status = self._status.get(sweep_id)
-            if status is None:
-                raise UnknownNameError("sweep", sweep_id, list(self._status)[-20:])
-            return status
+        if status is None:
+            status = self._stored(sweep_id)
+        return status
+
+    def sweeps(self) -> list[SweepStatus]:
+        """Every sweep this process knows and every stored one, oldest id first."""
+        with self._lock:
+            ids = set(self._status)
+        out = []
+        for sweep_id in sorted(ids | set(self.store.ids())):
+            try:
+                out.append(self.progress(sweep_id))
+            except Exception:  # a stored result this version cannot read any more
+                log.warning("stored sweep %s cannot be read", sweep_id, exc_info=True)
+        return out
+
+    def _stored(self, sweep_id: str) -> SweepStatus:
+        if sweep_id not in self.store.ids():
+            with self._lock:
+                known = list(self._status)[-20:]
+            raise UnknownNameError("sweep", sweep_id, known)
+        result = self.store.load(sweep_id)
+        done = sum(c.status.value != "cancelled" for c in result.cells)
+        state = SweepState.CANCELLED if result.cancelled else SweepState.FINISHED
+        status = SweepStatus(sweep_id, result.spec.name, state, done, len(result.cells))
+        with self._lock:
+            self._status.setdefault(sweep_id, status)
+            self._stops.setdefault(sweep_id, threading.Event())
+        return status
 
     def cancel(self, sweep_id: str) -> None:
         """Pending cells are not run; running ones finish. RuntimeStateError once ended."""

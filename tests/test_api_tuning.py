@@ -126,6 +126,7 @@ def test_a_sweep_runs_and_reports(client: TestClient) -> None:
     report = client.get(f"{API}/sweeps/{sweep_id}/report?metric=peak_force").json()
     [table] = report["tables"]
     assert table["robots"] == ["ur5"] and table["cells"][0][0]["value"] > 5.0  # pressed 10 N
+    assert sweep_id in [s["id"] for s in client.get(f"{API}/sweeps").json()]
     assert client.post(f"{API}/sweeps/{sweep_id}/cancel").status_code == 409
     assert client.get(f"{API}/sweeps/nope").status_code == 404
 

@@ -50,3 +50,24 @@ def test_an_invalid_spec_becomes_the_apis_validation_detail() -> None:
     (detail,) = spec_error_detail(caught.value)
     assert detail["loc"] == ["body", "grid", "stiffness", 1]
     assert "greater than 0" in str(detail["msg"])
+
+
+def test_a_stored_sweep_is_known_after_a_restart(tmp_path: Path) -> None:
+    store = JsonDirectoryStore(tmp_path)
+    service = SweepService(store, workers=1)
+    try:
+        sweep_id = service.start(short_press())
+        wait_until_ended(service, sweep_id)
+    finally:
+        service.close()
+    again = SweepService(store, workers=1)  # a new process: nothing in memory
+    try:
+        status = again.progress(sweep_id)
+        assert (status.state, status.done, status.total) == (SweepState.FINISHED, 1, 1)
+        assert [s.id for s in again.sweeps()] == [sweep_id]
+        result = again.result(sweep_id)
+        assert result is not None and result.cells[0].ok
+        with pytest.raises(RuntimeStateError, match="already ended"):
+            again.cancel(sweep_id)
+    finally:
+        again.close()

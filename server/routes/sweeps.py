@@ -47,6 +47,12 @@ def start_sweep(
     return progress(service, service.start(checked))
 
 
+@router.get("")
+def list_sweeps(services: ServicesDep) -> list[dict[str, Any]]:
+    """The sweeps of this server, also those stored before a restart, oldest first."""
+    return [{**dataclasses.asdict(p), "state": p.state.value} for p in sweeps(services).sweeps()]
+
+
 @router.get("/{sweep_id}")
 def get_sweep(sweep_id: str, services: ServicesDep) -> dict[str, Any]:
     return progress(sweeps(services), sweep_id)
