@@ -22,7 +22,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy import signal
 
 from controlcore.identification import ConvergenceMonitor, IdentifyingEKF, IEKFSettings
 from controlcore.identification import reference as ref
@@ -66,19 +65,6 @@ def reference_case(minutes: float) -> dict[str, Any]:
     return {"seconds": minutes * 60.0, "compute_s": wall, "realtime_factor": minutes * 60 / wall,
             "converged_after_s": converged_at, "final_error": last,
             "pair": [s, w], "true_pair": [s_true, w_true]}  # fmt: skip
-
-
-def free_run(model: ModalModel, u: np.ndarray, period: float) -> np.ndarray:
-    """The model's output for the input sequence ``u`` from rest (zero-order hold)."""
-    a, b, c = model.matrices()
-    ad, bd, cd, dd, _ = signal.cont2discrete(
-        (a, b[:, None], c[None, :], np.array([[model.d]])), period
-    )
-    x, out = np.zeros(len(b)), np.empty(len(u))
-    for k, uk in enumerate(u):
-        out[k] = float(cd[0] @ x) + float(dd[0, 0]) * uk
-        x = ad @ x + bd[:, 0] * uk
-    return out
 
 
 def robot_case(robot: str) -> dict[str, Any]:
@@ -134,7 +120,7 @@ def robot_case(robot: str) -> dict[str, Any]:
     )  # fmt: skip
     best = identified if identified is not None else job.model()
     before = t <= (slowed_at if not math.isnan(slowed_at) else t[-1])
-    predicted = free_run(best, u[before], runtime.dt)
+    predicted = best.simulate(u[before], runtime.dt)
     window = slice(max(0, int(before.sum()) - round(2.0 / runtime.dt)), int(before.sum()))
     return {
         "robot": robot, "converged_after_s": converged_at,

@@ -80,7 +80,7 @@ def test_a_program_excites_until_the_identified_model_is_good_enough() -> None:
     assert state.samples == int(rows["watched"].sum())  # only the excitation's samples
     assert state.resets == 1  # the model states start from zero when the skill is entered
     assert state.missed == 0
-    assert runtime.model_errors()["z"] <= 0.0006
+    assert runtime.board.model_errors()["z"] <= 0.0006
     model = state.best
     assert model is not None
     # the UR5 profile's servo: 8 Hz, damping 0.6 (the identified pair also covers the delay)

@@ -14,7 +14,8 @@ from controlcore.runtime import RunStatus, Runtime
 from controlcore.runtime.safety import FaultKind, SafetyConfig
 from controlcore.sim.scene import CellSpec, PlateSpec
 from controlcore.skills.document import ProgramDocument
-from controlcore.skills.executor import ElementaryNode, ProgramExecutor
+from controlcore.skills.executor import ProgramExecutor
+from controlcore.skills.nodes import ElementaryNode
 from controlcore.skills.program import MoveToProgram
 
 PRESS = {

@@ -21,7 +21,6 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from scipy import signal
 
 from controlcore.errors import ConfigurationError
 from controlcore.identification.convergence import Convergence, ConvergenceMonitor
@@ -210,7 +209,7 @@ class IdentificationJob:
         self._cursor = count
         reading = self.feed(rows)
         if reading is not None:
-            runtime.publish_model_error(self.spec.model, reading.signal)
+            runtime.board.publish_model_error(self.spec.model, reading.signal)
         return reading
 
     def feed(self, rows: np.ndarray) -> Reading | None:
@@ -275,12 +274,7 @@ class IdentificationJob:
         slowest = min(abs(p.real) for p in model.poles)
         warmup = half if slowest <= 0.0 else min(half, math.ceil(5.0 / slowest / period))
         io = np.roll(self._io, -(self._io_count % size), axis=0)[half - warmup :]
-        a, b, c = model.matrices()
-        ad, bd, cd, dd, _ = signal.cont2discrete(
-            (a, b[:, None], c[None, :], np.array([[model.d]])), period
-        )
-        num, den = signal.ss2tf(ad, bd, cd, dd)
-        predicted = signal.lfilter(num[0], den, io[:, 0])
+        predicted = model.simulate(io[:, 0], period)
         error = float(np.mean(np.abs(predicted[warmup:] - io[warmup:, 1])))
         return error if math.isfinite(error) else math.inf
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
+from scipy import signal
 
 Vector = NDArray[np.float64]
 
@@ -54,6 +55,17 @@ class ModalModel:
             c[k] = 1.0
             k += 1
         return a, np.asarray(self.b, dtype=float), c
+
+    def simulate(self, u: Vector, period: float) -> Vector:
+        """The output for the input sequence ``u`` held for ``period`` each (zero-order hold),
+        from rest: y[k] before the k-th input acts, plus the feedthrough."""
+        a, b, c = self.matrices()
+        ad, bd, cd, dd, _ = signal.cont2discrete(
+            (a, b[:, None], c[None, :], np.array([[self.d]])), period
+        )
+        num, den = signal.ss2tf(ad, bd, cd, dd)
+        out: Vector = signal.lfilter(num[0], den, u)
+        return out
 
     def dc_gain(self) -> float:
         a, b, c = self.matrices()

@@ -12,7 +12,6 @@ import dataclasses
 import logging
 import math
 import queue
-import threading
 import time
 import uuid
 from collections import deque
@@ -20,9 +19,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
-from controlcore.errors import RuntimeStateError, UnknownNameError
+from controlcore.errors import RuntimeStateError
 from controlcore.itasc.features.pose import PoseFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
@@ -30,7 +28,9 @@ from controlcore.itasc.task import Task
 from controlcore.robots.description import load_description
 from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
+from controlcore.runtime.readers import ActiveRunReaders, _Active
 from controlcore.runtime.run import RunRecord, RunStatus
+from controlcore.runtime.run_book import RunBook
 from controlcore.runtime.safety import Fault, FaultKind, SafetyConfig, SafetyEvent, SafetyMonitor
 from controlcore.runtime.telemetry import Sample, TelemetryRing
 from controlcore.sensing.bias import estimate_bias
@@ -39,7 +39,7 @@ from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, cell_frames
 from controlcore.skills.board import Board
 from controlcore.skills.document import ProgramDocument
-from controlcore.skills.executor import ForceReading, ProgramExecutor
+from controlcore.skills.executor import ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
 from controlcore.skills.plan import ProgramPlan, plan_program
 from controlcore.skills.program import MoveToProgram, check_program
@@ -66,18 +66,7 @@ class _Stop:
     reason: str
 
 
-@dataclass
-class _Active:
-    record: RunRecord
-    skill: MoveToSkill | ProgramExecutor
-    t0: float
-    resolution: Resolution | None = None  # of this run's last tick
-
-
-MAX_RUNS = 1000  # run records kept in memory
-
-
-class Runtime:
+class Runtime(ActiveRunReaders):
     def __init__(
         self,
         profile: RobotProfile | str,
@@ -105,8 +94,7 @@ class Runtime:
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
         self.dt = self.profile.control_period
         self._commands: queue.SimpleQueue[_Start | _Stop | _Signal] = queue.SimpleQueue()
-        self._lock = threading.Lock()  # guards _runs, held only to copy a record
-        self._runs: dict[str, RunRecord] = {}
+        self._book = RunBook()
         self._pending: deque[_Start] = deque()
         self._active: _Active | None = None
         self._measurement: Measurement = self.cell.reset(np.asarray(self.profile.home, dtype=float))
@@ -162,8 +150,7 @@ class Runtime:
         record = RunRecord(
             uuid.uuid4().hex[:12], program.model_dump(mode="json"), self.profile.name
         )
-        with self._lock:
-            self._runs[record.id] = record
+        self._book.add(record)
         self._commands.put(_Start(record.id, plan))
         return dataclasses.replace(record)
 
@@ -178,24 +165,15 @@ class Runtime:
     def stop(self, run_id: str, reason: str = "stopped by request") -> None:
         """Request a stop; it takes effect at the next tick. Raises RuntimeStateError for a
         run that has already ended."""
-        with self._lock:
-            record = self._runs.get(run_id)
-            if record is None:
-                raise UnknownNameError("run", run_id, list(self._runs)[-20:])
-            if record.status.final:
-                raise RuntimeStateError(f"run {run_id} has already ended ({record.status.value})")
+        self._book.ensure_open(run_id)
         self._commands.put(_Stop(run_id, reason))
 
     def run(self, run_id: str) -> RunRecord:
-        with self._lock:
-            record = self._runs.get(run_id)
-            if record is None:
-                raise UnknownNameError("run", run_id, list(self._runs)[-20:])
-            return dataclasses.replace(record)
+        """A copy of the run's record (any thread)."""
+        return self._book.copy(run_id)
 
     def runs(self) -> list[RunRecord]:
-        with self._lock:
-            return [dataclasses.replace(r) for r in self._runs.values()]
+        return self._book.copies()
 
     def signal(self, event: str) -> None:
         """Raise an external event for the active program (any thread)."""
@@ -240,93 +218,16 @@ class Runtime:
         if reason is not None:
             raise RuntimeStateError(f"the e-stop is engaged ({reason}); reset it first")
 
-    def active_bands(self) -> list[tuple[str, dict[str, float | int]]]:
-        """(path, PPC band state) of the active program's force constraints (any thread)."""
-        active = self._active
-        if active is None or not isinstance(active.skill, ProgramExecutor):
-            return []
-        return active.skill.bands()
-
-    def active_forces(self) -> list[ForceReading]:
-        """Force readings of the active program's push skills at the last tick (any thread)."""
-        active = self._active
-        if active is None or not isinstance(active.skill, ProgramExecutor):
-            return []
-        return active.skill.force_readings()
-
-    def active_monitors(self) -> list[tuple[str, str, float]]:
-        """(path, event, current value) of the active program's monitors (any thread)."""
-        active = self._active
-        if active is None or not isinstance(active.skill, ProgramExecutor):
-            return []
-        return active.skill.monitor_values()
-
-    def active_paths(self) -> list[str]:
-        """Paths of the active program's active skills, root first (any thread)."""
-        active = self._active
-        if active is None or not isinstance(active.skill, ProgramExecutor):
-            return []
-        return [path for path, _ in active.skill.active_nodes()]
-
     def watch(self, selector: str | None) -> None:
         """Mark telemetry samples while a skill is active (any thread): ``selector`` is a
         skill name (any node of that skill) or a node path prefix (``program.root...``);
         ``"*"`` marks every tick of every run, ``None`` none."""
         self._watch = selector
 
-    def publish_model_error(self, model: str, error: float) -> None:
-        """The latest error of the identified model ``model`` (any thread); monitors of kind
-        ``model_error_below`` read it from the next tick."""
-        self.board.publish_model_error(model, error)
-
-    def model_errors(self) -> dict[str, float]:
-        return self.board.model_errors()
-
-    def _watched(self) -> bool:
-        selector = self._watch
-        active = self._active
-        if selector is None or active is None:
-            return False
-        if selector == "*":
-            return True
-        if not isinstance(active.skill, ProgramExecutor):
-            return False
-        return any(
-            name == selector or path.startswith(selector)
-            for path, name in active.skill.active_nodes()
-        )
-
-    def active_events(self) -> tuple[str, list[dict[str, Any]], list[dict[str, Any]]] | None:
-        """Id of the active run, its program's events so far ({t, path, event}) and its PPC
-        safeguard activations, in order (copies; safe from any thread)."""
-        active = self._active
-        if active is None:
-            return None
-        skill = active.skill
-        if not isinstance(skill, ProgramExecutor):
-            return active.record.id, [], []
-        events = [{"t": e.t, "path": e.path, "event": e.event} for e in list(skill.events)]
-        return active.record.id, events, list(skill.force_events)
-
     @property
     def command_queue_depth(self) -> int:
         """Commands submitted but not yet taken by the control tick (approximate)."""
         return self._commands.qsize()
-
-    def active_solve(self) -> tuple[str, Resolution | None] | None:
-        """Id and last resolution of the active run, read together (safe from any thread)."""
-        active = self._active
-        return None if active is None else (active.record.id, active.resolution)
-
-    def active_target(self) -> pin.SE3 | None:
-        """Target pose of the active move, if any (a copy; safe from any thread)."""
-        active = self._active
-        return active.skill.target_pose() if active is not None else None
-
-    @property
-    def active_run_id(self) -> str | None:
-        active = self._active
-        return active.record.id if active is not None else None
 
     @property
     def time(self) -> float:
@@ -373,7 +274,7 @@ class Runtime:
         """Step unpaced until the run ends or ``max_time`` simulated seconds have passed."""
         record = self.run(run_id)  # raises for an unknown id
         end = self.time + max_time
-        live = self._runs[run_id]  # only this thread changes its status
+        live = self._book.live(run_id)  # only this thread changes its status
         while self.time < end and not live.status.final:
             self.step()
         return self.run(record.id)
@@ -407,10 +308,9 @@ class Runtime:
         return resolution
 
     def _begin(self, start: _Start, m: Measurement) -> _Active | None:
-        with self._lock:
-            record = self._runs[start.run_id]
-            if record.status is not RunStatus.QUEUED:
-                return None
+        record = self._book.live(start.run_id)
+        if record.status is not RunStatus.QUEUED:
+            return None
         try:
             program = start.program
             skill: MoveToSkill | ProgramExecutor = (
@@ -421,14 +321,9 @@ class Runtime:
             skill.enter(TickContext(0.0, self.dt, m, self.kinematics, self.board))
         except Exception as exc:  # a run that cannot start fails; the loop goes on
             log.exception("run %s could not start", record.id)
-            with self._lock:
-                record.status = RunStatus.FAILED
-                record.reason = f"could not start: {exc}"
-                record.started_at = record.ended_at = m.t
+            self._refuse(record, RunStatus.FAILED, f"could not start: {exc}")
             return None
-        with self._lock:
-            record.status = RunStatus.RUNNING
-            record.started_at = m.t
+        self._book.change(record, status=RunStatus.RUNNING, started_at=m.t)
         self._active = _Active(record, skill, m.t)
         return self._active
 
@@ -446,18 +341,19 @@ class Runtime:
                 self.safety.record(self._measurement.t, fault, None)
                 log.warning("safety: %s", fault)
             if self._pending:  # the next run cannot start while the fault holds
-                start = self._pending.popleft()
-                with self._lock:
-                    record = self._runs[start.run_id]
-                    record.status = RunStatus.FAULTED
-                    record.reason = f"could not start: {fault}"
-                    record.started_at = record.ended_at = self._measurement.t
+                record = self._book.live(self._pending.popleft().run_id)
+                self._refuse(record, RunStatus.FAULTED, f"could not start: {fault}")
             return
         self._idle_fault = fault  # a fault that holds on is not reported again when idle
         self.safety.record(self._measurement.t, fault, active.record.id)
         log.warning("run %s faulted: %s", active.record.id, fault)
         self.cell.halt()
         self._finish(RunStatus.FAULTED, str(fault), fault)
+
+    def _refuse(self, record: RunRecord, status: RunStatus, reason: str) -> None:
+        """A run that could not start ends at once."""
+        t = self._measurement.t
+        self._book.change(record, status=status, reason=reason, started_at=t, ended_at=t)
 
     def _finish(self, status: RunStatus, reason: str, fault: Fault | None = None) -> None:
         active = self._active
@@ -469,32 +365,19 @@ class Runtime:
             skill.exit()
         except Exception:  # the record is closed whatever the skill does
             log.exception("exit of run %s failed", active.record.id)
-        with self._lock:
-            record = active.record
-            record.status = status
-            record.reason = reason
-            record.ended_at = self._measurement.t
-            if math.isfinite(skill.position_error):
-                record.position_error = skill.position_error
-                record.orientation_error = skill.orientation_error
-            if isinstance(skill, ProgramExecutor):
-                record.events = [{"t": e.t, "path": e.path, "event": e.event} for e in skill.events]
-                record.force_events = list(skill.force_events)
-            if fault is not None:
-                record.events.append({"t": record.ended_at, "path": "safety",
-                                      "event": f"fault:{fault.kind.value}",
-                                      "reason": fault.reason})  # fmt: skip
-            self._forget_old_runs()
-
-    def _forget_old_runs(self) -> None:
-        """Keep at most ``MAX_RUNS`` records in memory, dropping the oldest finished ones
-        (caller holds the lock)."""
-        excess = len(self._runs) - MAX_RUNS
-        if excess <= 0:
-            return
-        finished = [rid for rid, r in self._runs.items() if r.status.final][:excess]
-        for rid in finished:
-            del self._runs[rid]
+        t = self._measurement.t
+        fields: dict[str, Any] = {"status": status, "reason": reason, "ended_at": t}
+        if math.isfinite(skill.position_error):
+            fields["position_error"] = skill.position_error
+            fields["orientation_error"] = skill.orientation_error
+        events = list(active.record.events)
+        if isinstance(skill, ProgramExecutor):
+            events = [{"t": e.t, "path": e.path, "event": e.event} for e in skill.events]
+            fields["force_events"] = list(skill.force_events)
+        if fault is not None:
+            events.append({"t": t, "path": "safety", "event": f"fault:{fault.kind.value}",
+                           "reason": fault.reason})  # fmt: skip
+        self._book.change(active.record, events=events, **fields)
 
     def _apply_commands(self) -> None:
         if self._commands.empty():
@@ -507,8 +390,9 @@ class Runtime:
             if isinstance(command, _Start):
                 self._pending.append(command)
             elif isinstance(command, _Signal):
-                if self._active is not None and isinstance(self._active.skill, ProgramExecutor):
-                    self._active.skill.signal(command.event)
+                program = self._program()
+                if program is not None:
+                    program.signal(command.event)
             elif self._active is not None and self._active.record.id == command.run_id:
                 self._finish(RunStatus.STOPPED, command.reason)
             else:
@@ -516,8 +400,6 @@ class Runtime:
 
     def _cancel_pending(self, command: _Stop) -> None:
         self._pending = deque(s for s in self._pending if s.run_id != command.run_id)
-        with self._lock:
-            record = self._runs[command.run_id]
-            if record.status is RunStatus.QUEUED:
-                record.status = RunStatus.STOPPED
-                record.reason = command.reason
+        record = self._book.live(command.run_id)
+        if record.status is RunStatus.QUEUED:
+            self._book.change(record, status=RunStatus.STOPPED, reason=command.reason)

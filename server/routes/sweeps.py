@@ -10,6 +10,7 @@ from fastapi import APIRouter, Body, Depends, HTTPException, Query, status
 
 from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
 from controlcore.sweep import SweepSpec, build_report
+from server.routes.problems import http_error
 from server.services import Services, get_services
 from server.sweeps import SweepService, spec_error_detail
 
@@ -28,7 +29,7 @@ def progress(service: SweepService, sweep_id: str) -> dict[str, Any]:
     try:
         p = service.progress(sweep_id)
     except UnknownNameError as exc:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, str(exc)) from exc
+        raise http_error(exc) from exc
     return {**dataclasses.asdict(p), "state": p.state.value}
 
 
@@ -64,10 +65,8 @@ def cancel_sweep(sweep_id: str, services: ServicesDep) -> dict[str, Any]:
     service = sweeps(services)
     try:
         service.cancel(sweep_id)
-    except UnknownNameError as exc:
-        raise HTTPException(status.HTTP_404_NOT_FOUND, str(exc)) from exc
-    except RuntimeStateError as exc:
-        raise HTTPException(status.HTTP_409_CONFLICT, str(exc)) from exc
+    except (UnknownNameError, RuntimeStateError) as exc:
+        raise http_error(exc) from exc
     return progress(service, sweep_id)
 
 

@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from controlcore.errors import ConfigurationError, RuntimeStateError, UnknownNameError
 from controlcore.identification.job import IdentificationSpec
 from controlcore.identification.modal import ModalModel
+from server.routes.problems import http_error
 from server.services import Services, get_services
 from server.tuning import TuningService, synthesis_dict
 
@@ -86,14 +87,6 @@ def invalid(loc: list[str | int], msg: str) -> HTTPException:
     return HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, detail)
 
 
-def _error(exc: Exception) -> HTTPException:
-    if isinstance(exc, UnknownNameError):
-        return HTTPException(status.HTTP_404_NOT_FOUND, str(exc))
-    if isinstance(exc, RuntimeStateError):
-        return HTTPException(status.HTTP_409_CONFLICT, str(exc))
-    raise exc
-
-
 @router.post("/identifications", status_code=status.HTTP_201_CREATED)
 def start_identification(body: IdentificationCreate, services: ServicesDep) -> dict[str, Any]:
     """Start identifying; 409 while another identification runs."""
@@ -108,7 +101,7 @@ def start_identification(body: IdentificationCreate, services: ServicesDep) -> d
     try:
         return tuning(services).identify(spec).as_dict()
     except RuntimeStateError as exc:
-        raise _error(exc) from exc
+        raise http_error(exc) from exc
 
 
 @router.get("/identifications")
@@ -124,7 +117,7 @@ def get_identification(
     try:
         return tuning(services).identification(ident_id).as_dict(history)
     except UnknownNameError as exc:
-        raise _error(exc) from exc
+        raise http_error(exc) from exc
 
 
 @router.post("/identifications/{ident_id}/stop", status_code=status.HTTP_202_ACCEPTED)
@@ -132,7 +125,7 @@ def stop_identification(ident_id: str, services: ServicesDep) -> dict[str, Any]:
     try:
         return tuning(services).stop_identification(ident_id).as_dict()
     except (UnknownNameError, RuntimeStateError) as exc:
-        raise _error(exc) from exc
+        raise http_error(exc) from exc
 
 
 @router.post("/syntheses", status_code=status.HTTP_202_ACCEPTED)
@@ -154,7 +147,7 @@ def start_synthesis(body: SynthesisCreate, services: ServicesDep) -> dict[str, A
         try:
             job = service.identification(body.identification).job
         except UnknownNameError as exc:
-            raise _error(exc) from exc
+            raise http_error(exc) from exc
         model, source = job.best() or job.model(), body.identification
     if 1 + model.order > len(body.x0_box):
         need = 1 + model.order
@@ -179,7 +172,7 @@ def get_synthesis(synthesis_id: str, services: ServicesDep) -> dict[str, Any]:
     try:
         synthesis, st = service.synthesis_state(synthesis_id)
     except UnknownNameError as exc:
-        raise _error(exc) from exc
+        raise http_error(exc) from exc
     result = service.result(synthesis_id) if st.state == "succeeded" else None
     return synthesis_dict(synthesis, st, result)
 
@@ -191,7 +184,7 @@ def cancel_synthesis(synthesis_id: str, services: ServicesDep) -> dict[str, Any]
         service.cancel(synthesis_id)
         return synthesis_dict(*service.synthesis_state(synthesis_id))
     except (UnknownNameError, RuntimeStateError) as exc:
-        raise _error(exc) from exc
+        raise http_error(exc) from exc
 
 
 @router.post("/syntheses/{synthesis_id}/apply")
@@ -202,5 +195,5 @@ def apply_synthesis(synthesis_id: str, body: Apply, services: ServicesDep) -> di
         result = service.apply(synthesis_id, body.name)
         synthesis, st = service.synthesis_state(synthesis_id)
     except (UnknownNameError, RuntimeStateError) as exc:
-        raise _error(exc) from exc
+        raise http_error(exc) from exc
     return synthesis_dict(synthesis, st, result)
