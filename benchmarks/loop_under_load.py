@@ -1,15 +1,17 @@
 """Timing of the paced control loop while the server is under WebSocket and REST load.
 
-The server (this process) runs the cell at ``--rate`` Hz, paced to wall clock, holding a pose
-(the solver runs every tick). A second process on loopback opens ``--clients`` WebSocket
-streams (every topic, ``--ws-rate`` frames/s each) and sends ``--rps`` REST requests per
-second (status, run list, metrics) for ``--seconds``, after as long a stretch without load
-for comparison (the machine may be shared). Reported: the loop's period error
-|period - target| (p50, p99, max) and overruns, from every period the loop measured; the
-stream latency from the start of the tick that made a sample to the frame's receipt, p50 /
-p95 / max: the server records the wall-clock start of every tick by its sample number
-(``seq``), the client the receipt of every frame (both on this machine's clock), and the part
-after the frame's ``sent_at`` (socket and client) is given apart.
+The server (this process, and the control process it starts for the cell) runs the cell at
+``--rate`` Hz, paced to wall clock, holding a pose (the solver runs every tick). A second
+process on loopback opens ``--clients`` WebSocket streams (every topic, ``--ws-rate``
+frames/s each) and sends ``--rps`` REST requests per second (status, run list, metrics) for
+``--seconds``, after as long a stretch without load for comparison (the machine may be
+shared). Reported: the loop's period error |period - target| (p50, p99, max) over every tick,
+from the wall-clock start each tick stamps into the telemetry, and the loop's overrun count;
+the stream latency from the start of the tick that made a sample (the frame's ``wall``) to
+the frame's receipt by the client, p50 / p95 / max (one machine, one clock), and the part
+after the frame's ``sent_at`` (socket and client) apart. As the baseline, a bare loop with the
+same period and policy that only wakes up runs first in a process of its own, for as long:
+the best this machine's scheduler allows.
 
     python benchmarks/loop_under_load.py [--seconds 20] [--rate 500] [--json PATH]
 """
@@ -18,8 +20,8 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import gc
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -42,7 +44,7 @@ def hold_program(seconds: float) -> dict[str, Any]:
 
 # --- the load (second process) ------------------------------------------------------------------
 async def ws_client(
-    url: str, token: str, until: float, frames: list[tuple[int, float, float]]
+    url: str, token: str, until: float, frames: list[tuple[int, float, float, float]]
 ) -> None:
     import websockets.asyncio.client
 
@@ -55,7 +57,7 @@ async def ws_client(
             received = time.time()
             frame = json.loads(raw)
             if frame["type"] == "sample":
-                frames.append((frame["seq"], frame["sent_at"], received))
+                frames.append((frame["seq"], frame["wall"], frame["sent_at"], received))
 
 
 async def rest_load(base: str, token: str, rps: float, until: float) -> dict[str, Any]:
@@ -93,50 +95,108 @@ async def rest_load(base: str, token: str, rps: float, until: float) -> dict[str
 async def load(args: argparse.Namespace) -> dict[str, Any]:
     until = time.time() + args.seconds
     url = f"ws://127.0.0.1:{args.port}/api/v1/stream?rate={args.ws_rate}"
-    streams: list[list[tuple[int, float, float]]] = [[] for _ in range(args.clients)]
+    streams: list[list[tuple[int, float, float, float]]] = [[] for _ in range(args.clients)]
     clients = [ws_client(url, args.token, until, frames) for frames in streams]
     rest = rest_load(f"http://127.0.0.1:{args.port}", args.token, args.rps, until)
     *_, rest_result = await asyncio.gather(*clients, rest)
     return {"streams": streams, "rest": rest_result}
 
 
+# --- the machine's floor (a third process) ------------------------------------------------------
+def bare_loop(period: float, seconds: float, priority: int | None) -> dict[str, Any]:
+    """A paced loop that does nothing but wake up, as the control loop paces itself (same
+    period and policy): what the machine and its scheduler allow at best."""
+    if priority is not None:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    starts = np.empty(int(seconds / period))
+    overruns, deadline = 0, time.perf_counter()
+    for i in range(starts.size):
+        wait = deadline - time.perf_counter()
+        if wait > 0.0:
+            time.sleep(wait)
+        elif -wait > period:
+            overruns, deadline = overruns + 1, time.perf_counter()
+        starts[i] = time.perf_counter()
+        deadline += period
+    error_ms = np.abs(np.diff(starts) - period) * 1e3
+    return {"p99_period_error_ms": float(np.percentile(error_ms, 99)),
+            "max_period_error_ms": float(error_ms.max()), "overruns": overruns}  # fmt: skip
+
+
 # --- the server (this process) ------------------------------------------------------------------
+class PeriodLog:
+    """Every tick's wall-clock start, read from the shared telemetry ring while it runs (the
+    ring holds 16 s at 500 Hz; it is read every 0.2 s)."""
+
+    def __init__(self, telemetry: Any) -> None:
+        self.telemetry = telemetry
+        self.count = telemetry.count
+        self.seq: list[np.ndarray] = []
+        self.wall: list[np.ndarray] = []
+
+    def read(self) -> None:
+        rows, self.count = self.telemetry.since(self.count)
+        self.seq.append(rows["seq"])
+        self.wall.append(rows["wall"])
+
+    def take(self) -> tuple[np.ndarray, dict[int, float]]:
+        """Periods between consecutive ticks [s], and the wall-clock start of each tick by its
+        sample number; the log starts afresh."""
+        self.read()
+        seq, wall = np.concatenate(self.seq), np.concatenate(self.wall)
+        self.seq, self.wall = [], []
+        contiguous = np.diff(seq) == 1
+        return np.diff(wall)[contiguous], dict(zip(seq.tolist(), wall.tolist(), strict=True))
+
+    def follow(self, seconds: float) -> None:
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            time.sleep(0.2)
+            self.read()
+
+
+def cpu_seconds(pid: int) -> float:
+    """User and system CPU time of process ``pid`` so far (Linux /proc) [s]."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def latencies_ms(
     streams: list[list[list[float]]], tick_wall: dict[int, float]
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Tick-to-receipt latency of every frame, and its part after ``sent_at`` [ms]."""
-    frames = [f for s in streams for f in s if int(f[0]) in tick_wall]
-    total = [(received - tick_wall[int(seq)]) * 1e3 for seq, _, received in frames]
-    delivery = [(received - sent_at) * 1e3 for _, sent_at, received in frames]
+    """Tick-to-receipt latency of every frame (from the frame's ``wall``, checked against the
+    ring's), and its part after ``sent_at`` [ms]."""
+    frames = [f for s in streams for f in s]
+    for seq, wall, _, _ in frames:
+        if int(seq) in tick_wall and abs(tick_wall[int(seq)] - wall) > 1e-6:
+            raise AssertionError(f"frame {seq}: wall {wall} differs from the ring's")
+    total = [(received - wall) * 1e3 for _, wall, _, received in frames]
+    delivery = [(received - sent_at) * 1e3 for _, _, sent_at, received in frames]
     return np.array(total), np.array(delivery)
 
 
 def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
+    bare = subprocess.run(
+        [sys.executable, __file__, "--bare", "--rate", str(args.rate), "--seconds",
+         str(args.seconds), *(["--priority", str(args.priority)] if args.priority else [])],
+        capture_output=True, text=True, check=True,
+    )  # fmt: skip
+    floor = json.loads(bare.stdout)
     from server.app import create_app
     from server.settings import Settings
     from server.threaded import serve_in_thread
 
-    if args.switch_interval_ms is not None:
-        sys.setswitchinterval(args.switch_interval_ms / 1e3)
     token = "benchmark-admin-token-0123456789"
     settings = Settings(
         data_dir=Path(tempfile.mkdtemp()), robot=args.robot, control_rate_hz=args.rate,
         viewer=False, admin_token=token, access_log=False, loop_priority=args.priority,
     )  # fmt: skip
     app = create_app(settings)
-    periods: list[float] = []
-    gc_pauses: list[float] = []  # cyclic GC passes while measuring [s]; they hold the GIL
-    gc_started = [0.0]
-
-    def on_gc(phase: str, info: dict[str, int]) -> None:
-        if phase == "start":
-            gc_started[0] = time.perf_counter()
-        else:
-            gc_pauses.append(time.perf_counter() - gc_started[0])
-
     with serve_in_thread(app) as port:
         services = app.state.services
         loop = services.loop
+        control_pid = services.runtime.process.pid
+        assert control_pid is not None
         import httpx
 
         posted = httpx.post(f"http://127.0.0.1:{port}/api/v1/runs",
@@ -144,39 +204,34 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
                             headers={"Authorization": f"Bearer {token}"})  # fmt: skip
         posted.raise_for_status()
         time.sleep(1.0)  # the run has started
-        observe = loop.on_period
-
-        telemetry = services.runtime.telemetry
-        tick_wall: dict[int, float] = {}
-
-        def record(period: float) -> None:  # called as a tick starts, before its step
-            tick_wall[telemetry.count + 1] = time.time()  # the sample number it will write
-            periods.append(period)
-            if observe is not None:
-                observe(period)
-
-        loop.on_period = record
-        gc.callbacks.append(on_gc)
-        overruns_before, cpu_before = loop.overruns, time.process_time()
-        time.sleep(args.seconds)  # the same loop without load, for comparison
-        idle_periods, periods = periods, []
+        log = PeriodLog(services.runtime.telemetry)
+        stamps = time.monotonic(), time.process_time(), cpu_seconds(control_pid)
+        overruns_before = loop.overruns
+        log.follow(args.seconds)  # the same loop without load, for comparison
+        idle_periods, _ = log.take()
         idle_overruns = loop.overruns - overruns_before
-        idle_cpu = (time.process_time() - cpu_before) / args.seconds
-        idle_gc, gc_pauses = gc_pauses, []
-        overruns_before, cpu_before = loop.overruns, time.process_time()
-        child = subprocess.run(
-            [sys.executable, __file__, "--load", "--port", str(port), "--token", token,
-             "--seconds", str(args.seconds), "--clients", str(args.clients),
-             "--ws-rate", str(args.ws_rate), "--rps", str(args.rps)],
-            capture_output=True, text=True, check=True,
-        )  # fmt: skip
-        loop.on_period = observe
-        gc.callbacks.remove(on_gc)
-        overruns = loop.overruns - overruns_before
-        cpu = (time.process_time() - cpu_before) / args.seconds
-    result = json.loads(child.stdout)
-    error_ms = np.abs(np.array(periods) - loop.period) * 1e3
-    idle_ms = np.abs(np.array(idle_periods) - loop.period) * 1e3
+        idle_web, idle_control = cpu_share(stamps, control_pid)
+        stamps = time.monotonic(), time.process_time(), cpu_seconds(control_pid)
+        overruns_before = loop.overruns
+        with tempfile.TemporaryFile("w+") as out:  # the frames: more than a pipe holds
+            child = subprocess.Popen(
+                [sys.executable, __file__, "--load", "--port", str(port), "--token", token,
+                 "--seconds", str(args.seconds), "--clients", str(args.clients),
+                 "--ws-rate", str(args.ws_rate), "--rps", str(args.rps)],
+                stdout=out, text=True,
+            )  # fmt: skip
+            while child.poll() is None:
+                time.sleep(0.2)
+                log.read()
+            periods, tick_wall = log.take()
+            overruns = loop.overruns - overruns_before
+            web_cpu, control_cpu = cpu_share(stamps, control_pid)
+            if child.returncode != 0:
+                raise RuntimeError(f"the load process failed with exit code {child.returncode}")
+            out.seek(0)
+            result = json.load(out)
+    error_ms = np.abs(periods - loop.period) * 1e3
+    idle_ms = np.abs(idle_periods - loop.period) * 1e3
     latency, delivery = latencies_ms(result["streams"], tick_wall)
     rest = result["rest"]
     rest_ms = np.array(rest["latency_ms"]) if rest["latency_ms"] else np.zeros(1)
@@ -184,22 +239,24 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
         "rate_hz": args.rate,
         "robot": args.robot,
         "seconds": args.seconds,
-        "switch_interval_ms": sys.getswitchinterval() * 1e3,
         "loop_priority": args.priority,
-        "ticks": len(periods),
+        "ticks": int(periods.size),
         "p50_period_error_ms": float(np.percentile(error_ms, 50)),
         "p99_period_error_ms": float(np.percentile(error_ms, 99)),
         "max_period_error_ms": float(error_ms.max()),
         "overruns": overruns,
-        "idle_ticks": len(idle_periods),
+        "idle_ticks": int(idle_periods.size),
         "idle_p50_period_error_ms": float(np.percentile(idle_ms, 50)),
         "idle_p99_period_error_ms": float(np.percentile(idle_ms, 99)),
         "idle_max_period_error_ms": float(idle_ms.max()),
         "idle_overruns": idle_overruns,
-        "server_cpu_pct": 100.0 * cpu,
-        "gc_max_pause_ms": 1e3 * max(gc_pauses, default=0.0),
-        "idle_gc_max_pause_ms": 1e3 * max(idle_gc, default=0.0),
-        "idle_server_cpu_pct": 100.0 * idle_cpu,
+        "bare_p99_period_error_ms": floor["p99_period_error_ms"],
+        "bare_max_period_error_ms": floor["max_period_error_ms"],
+        "bare_overruns": floor["overruns"],
+        "web_cpu_pct": web_cpu,
+        "control_cpu_pct": control_cpu,
+        "idle_web_cpu_pct": idle_web,
+        "idle_control_cpu_pct": idle_control,
         "ws_clients": args.clients,
         "ws_frames": int(latency.size),
         "ws_latency_p50_ms": float(np.percentile(latency, 50)),
@@ -215,10 +272,18 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
     }
 
 
+def cpu_share(stamps: tuple[float, float, float], control_pid: int) -> tuple[float, float]:
+    """CPU of this (the web) process and of the control process since ``stamps``, in % of
+    one core."""
+    wall = time.monotonic() - stamps[0]
+    web = (time.process_time() - stamps[1]) / wall
+    control = (cpu_seconds(control_pid) - stamps[2]) / wall
+    return 100.0 * web, 100.0 * control
+
+
 def print_table(r: dict[str, Any]) -> None:
     rows = [
         ("control rate", f"{r['rate_hz']:.0f} Hz ({r['robot']}), {r['seconds']:.0f} s each"),
-        ("GIL switch interval", f"{r['switch_interval_ms']:.2f} ms"),
         ("control thread policy", "normal" if r["loop_priority"] is None
          else f"SCHED_FIFO {r['loop_priority']}"),
         ("", "under load | without load (same process, before)"),
@@ -228,10 +293,13 @@ def print_table(r: dict[str, Any]) -> None:
          f"{r['idle_p50_period_error_ms']:.3f} / {r['idle_p99_period_error_ms']:.3f} / "
          f"{r['idle_max_period_error_ms']:.3f} ms"),
         ("overruns", f"{r['overruns']} | {r['idle_overruns']}"),
-        ("longest cyclic GC pass", f"{r['gc_max_pause_ms']:.1f} | "
-         f"{r['idle_gc_max_pause_ms']:.1f} ms"),
-        ("server CPU (all its threads)", f"{r['server_cpu_pct']:.0f} % | "
-         f"{r['idle_server_cpu_pct']:.0f} % of one core"),
+        ("bare paced loop p99 / max, overruns", f"{r['bare_p99_period_error_ms']:.3f} / "
+         f"{r['bare_max_period_error_ms']:.3f} ms, {r['bare_overruns']} (the machine's floor, "
+         "same period and policy, before)"),
+        ("web process CPU", f"{r['web_cpu_pct']:.0f} % | "
+         f"{r['idle_web_cpu_pct']:.0f} % of one core"),
+        ("control process CPU", f"{r['control_cpu_pct']:.0f} % | "
+         f"{r['idle_control_cpu_pct']:.0f} % of one core"),
         ("WebSocket", f"{r['ws_clients']} clients, {r['ws_frames']} frames"),
         ("stream latency p50 / p95 / max", f"{r['ws_latency_p50_ms']:.1f} / "
          f"{r['ws_latency_p95_ms']:.1f} / {r['ws_latency_max_ms']:.1f} ms"),
@@ -254,20 +322,19 @@ def main() -> None:
     parser.add_argument("--ws-rate", type=float, default=30.0, help="frames/s per client")
     parser.add_argument("--rps", type=float, default=100.0, help="REST requests per second")
     parser.add_argument(
-        "--switch-interval-ms",
-        type=float,
-        help="set the interpreter's GIL switch interval (default: Python's)",
-    )
-    parser.add_argument(
         "--priority", type=int, help="SCHED_FIFO priority of the control thread (loop_priority)"
     )
     parser.add_argument("--json", type=Path, help="write the results to this file")
     parser.add_argument("--load", action="store_true", help=argparse.SUPPRESS)  # the child
+    parser.add_argument("--bare", action="store_true", help=argparse.SUPPRESS)  # the floor
     parser.add_argument("--port", type=int, help=argparse.SUPPRESS)
     parser.add_argument("--token", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.load:
         print(json.dumps(asyncio.run(load(args))))
+        return
+    if args.bare:
+        print(json.dumps(bare_loop(1.0 / args.rate, args.seconds, args.priority)))
         return
     result = serve_and_measure(args)
     print_table(result)

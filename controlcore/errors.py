@@ -2,9 +2,25 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 
 class TaskbenchError(Exception):
-    """Root of all errors raised by taskbench on purpose."""
+    """Root of all errors raised by taskbench on purpose.
+
+    Errors pickle with their fields (``field``, ``known`` ...), so one raised in the control
+    process reaches the API's process whole, whatever the subclass's constructor takes.
+    """
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return _rebuild, (type(self), self.args, self.__dict__)
+
+
+def _rebuild(cls: type[TaskbenchError], args: tuple[Any, ...], state: dict[str, Any]) -> Any:
+    error = cls.__new__(cls)
+    error.args = args
+    error.__dict__.update(state)
+    return error
 
 
 class ConfigurationError(TaskbenchError):

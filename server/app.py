@@ -16,7 +16,6 @@ from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
 
 import controlcore
-from controlcore.runtime.runtime import Runtime
 from controlcore.sweep import JsonDirectoryStore
 from server import errors
 from server.auth import authorize, document_security
@@ -24,7 +23,6 @@ from server.broadcast import Broadcaster
 from server.data import DataServices
 from server.events import EventWatcher
 from server.hub import Hub
-from server.loop import ControlLoop
 from server.metrics import Metrics
 from server.metrics import router as metrics_router
 from server.observe import RequestObserver
@@ -77,15 +75,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settings.data_dir.mkdir(parents=True, exist_ok=True)
         app.state.tokens = open_tokens(settings)
         data = DataServices.open(settings)
-        runtime = data.cell.build_runtime()
-        metrics = Metrics(runtime.dt / settings.realtime_factor)
-
-        def make_loop(runtime: Runtime) -> ControlLoop:
-            loop = ControlLoop(runtime, settings.realtime_factor, priority=settings.loop_priority)
-            loop.on_period = metrics.loop_period.observe
-            return loop
-
-        loop = make_loop(runtime)
+        runtime = data.cell.build_runtime()  # in its control process, its loop running
+        metrics = Metrics()
+        loop = runtime.loop
         viewer = (
             SceneViewer(runtime, settings.host, settings.viser_port) if settings.viewer else None
         )
@@ -109,15 +101,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         services = Services(
             settings=settings, runtime=runtime, loop=loop, viewer=viewer, hub=hub,
             broadcaster=broadcaster, tuning=tuning, sweeps=sweeps, data=data,
-            make_loop=make_loop,
         )  # fmt: skip
         metrics.watch(services)
         app.state.services, app.state.metrics = services, metrics
         # what start-up built lives as long as the app: keep it out of the cyclic collector,
-        # whose full passes over it (hundreds of ms, holding the GIL) would stall the loop
+        # whose full passes over it take hundreds of ms
         gc.collect()
         gc.freeze()
-        loop.start()
         data.start(services)
         tuning.start()
         producer = asyncio.create_task(broadcaster.run(), name="taskbench-stream")
@@ -135,10 +125,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             producer.cancel()
             with contextlib.suppress(asyncio.CancelledError):
                 await producer
-            services.loop.stop()
             tuning.close()
             sweeps.close()
             data.stop()
+            services.runtime.close()
             if services.viewer is not None:
                 services.viewer.stop()
             gc.unfreeze()

@@ -6,7 +6,8 @@ frames are "latest wins": a client whose previous sample is still unsent has it 
 (counted as skipped). Discrete messages (events, identification, synthesis) are never
 skipped: a client more than ``backlog`` of them behind, or whose socket does not take a frame
 within ``send_timeout`` seconds, is dropped. Nothing here waits for a client, and the control
-thread only ever meets the ring's short lock, so a slow client cannot slow the loop.
+process only writes the shared ring and answers short calls, so a slow client cannot slow the
+loop.
 """
 
 from __future__ import annotations
@@ -18,11 +19,13 @@ import time
 from collections import deque
 from dataclasses import dataclass, field
 
-from controlcore.runtime.runtime import Runtime
+from controlcore.runtime.readers import ActiveView
+from controlcore.runtime.telemetry import Sample
+from server.cell_process import ControlProcessError
 from server.events import EventWatcher
 from server.frames import SAMPLE_TOPICS, SampleParts, message_frame
-from server.hub import Hub
-from server.loop import ControlLoop
+from server.hub import Hub, Message
+from server.remote import RemoteLoop, RemoteRuntime
 
 log = logging.getLogger(__name__)
 
@@ -82,7 +85,9 @@ class Client:
 
 
 class Broadcaster:
-    def __init__(self, runtime: Runtime, hub: Hub, watcher: EventWatcher, backlog: int) -> None:
+    def __init__(
+        self, runtime: RemoteRuntime, hub: Hub, watcher: EventWatcher, backlog: int
+    ) -> None:
         self.runtime = runtime
         self.hub = hub
         self.watcher = watcher
@@ -103,7 +108,7 @@ class Broadcaster:
         self._changed.set()
         return client
 
-    def follow(self, runtime: Runtime, loop: ControlLoop) -> None:
+    def follow(self, runtime: RemoteRuntime, loop: RemoteLoop) -> None:
         """Stream from a new runtime and loop (the cell was rebuilt)."""
         self.runtime = runtime
         self.watcher.follow(runtime, loop)
@@ -125,7 +130,10 @@ class Broadcaster:
         )
 
     async def run(self) -> None:
-        """The producer; runs until cancelled."""
+        """The producer; runs until cancelled. What it reads of the runtime it reads on a
+        worker thread (those are calls to the control process), so the event loop serving
+        the sockets and the API never waits for them."""
+        paused = False
         while True:
             if not self.clients:
                 self._changed.clear()
@@ -133,16 +141,26 @@ class Broadcaster:
                 self._hub_seq = self.hub.last_seq  # a stream is live, not a history
                 continue
             now = time.monotonic()
+            clients = [c for c in self.clients if c.dropped is None]
             try:
-                self.produce(now)
+                reading = await asyncio.to_thread(self.read, now, clients)
+                self.fill(now, clients, reading)
+                paused = False
+            except ControlProcessError as exc:  # until PUT /cell starts a new one
+                if not paused:
+                    log.error("the stream pauses: %s", exc)
+                paused = True
+                await asyncio.sleep(1.0)
+                continue
             except Exception:  # one bad frame must not end the stream for everyone
                 log.exception("stream producer failed")
             due = [c.next_due for c in self.clients if c.wants_samples]
             wait = min([MAX_PRODUCER_PERIOD, *(d - now for d in due)])
             await asyncio.sleep(max(wait, 0.001))
 
-    def produce(self, now: float) -> None:
-        clients = [c for c in self.clients if c.dropped is None]
+    def read(self, now: float, clients: list[Client]) -> _Reading:
+        """What this pass sends (worker thread): new hub messages and, if a client is due, the
+        latest sample with the active run's view."""
         watching = any("events" in c.topics for c in clients)
         if watching and not self._watching:
             self.watcher.reset()
@@ -150,23 +168,36 @@ class Broadcaster:
         if watching:
             self.watcher.poll()
         messages = self.hub.since(self._hub_seq)
-        if messages:
-            self._hub_seq = messages[-1].seq
-            t = self.runtime.time
-            for message in messages:
-                encoded = message_frame(message, t)
+        t = self.runtime.time if messages else 0.0
+        due = any(c.wants_samples and now >= c.next_due for c in clients)
+        sample = self.runtime.telemetry.latest() if due else None
+        view = self.runtime.active_view() if sample is not None else None
+        return _Reading(messages, t, sample, view)
+
+    def fill(self, now: float, clients: list[Client], reading: _Reading) -> None:
+        """Queue the frames of ``reading`` for ``clients`` (event loop)."""
+        if reading.messages:
+            self._hub_seq = reading.messages[-1].seq
+            for message in reading.messages:
+                encoded = message_frame(message, reading.t)
                 for client in clients:
                     if message.topic in client.topics:
                         client.put_message(encoded)
         due = [c for c in clients if c.wants_samples and now >= c.next_due]
-        if not due:
+        if not due or reading.sample is None:
             return
-        sample = self.runtime.telemetry.latest()
-        if sample is None:
-            return
-        parts = SampleParts(sample, self.runtime)
+        sample = reading.sample
+        parts = SampleParts(sample, reading.view)
         for client in due:
             client.next_due = max(client.next_due + client.period, now)
             if sample.seq != client.last_seq:
                 client.last_seq = sample.seq
                 client.put_sample(parts.encoded(client.topics))
+
+
+@dataclass(frozen=True)
+class _Reading:
+    messages: list[Message]
+    t: float  # simulated time when the messages were read [s]
+    sample: Sample | None
+    view: ActiveView | None

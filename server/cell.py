@@ -2,8 +2,8 @@
 through which runs reach the runtime.
 
 Runs are checked and submitted under a lock, so a reconfiguration never races a submission;
-``PUT /cell`` builds the new runtime while the old loop still runs, then stops the loop, swaps
-runtime, loop and 3D view, and starts the new loop. It is refused while any run is open.
+``PUT /cell`` starts the new runtime's control process while the old one still runs, then
+swaps runtime, loop and 3D view and ends the old process. It is refused while any run is open.
 """
 
 from __future__ import annotations
@@ -18,14 +18,15 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 from controlcore.errors import RuntimeStateError
 from controlcore.robots.profile import RobotProfile, load_profile
 from controlcore.runtime.run import RunRecord
-from controlcore.runtime.runtime import Runtime
 from controlcore.sim.scene import CellSpec
 from controlcore.skills.document import ProgramDocument
 from controlcore.skills.program import MoveToProgram
 from server.catalog.skills import SkillCatalog
+from server.cell_process import CellArgs
 from server.journal import RunJournal
+from server.remote import RemoteRuntime
 from server.services import Services
-from server.settings import known_robot
+from server.settings import Settings, known_robot
 from server.store.cell import CellConfigStore
 from server.viewer import SceneViewer
 
@@ -73,7 +74,7 @@ class CellOut(BaseModel):
     profile: RobotProfile = Field(description="the effective robot profile (overrides applied)")
 
     @staticmethod
-    def of(config: CellConfig, runtime: Runtime) -> CellOut:
+    def of(config: CellConfig, runtime: RemoteRuntime) -> CellOut:
         p = runtime.profile
         return CellOut(config=config, robot_name=p.display_name,
                        control_rate_hz=p.control_rate_hz, profile=p)  # fmt: skip
@@ -86,22 +87,29 @@ class CellBusyError(RuntimeStateError):
 class CellControl:
     def __init__(
         self, config: CellConfig, store: CellConfigStore, journal: RunJournal,
-        skills: SkillCatalog, control_rate_hz: float | None = None,
+        skills: SkillCatalog, settings: Settings,
     ) -> None:  # fmt: skip
-        """control_rate_hz: the server's override of every profile's control rate."""
-        self.control_rate_hz = control_rate_hz
+        """``settings``: the control rate override, the pacing and the loop's priority."""
+        self.settings = settings
         self.config = config
         self.store = store
         self.journal = journal
         self.skills = skills
         self.lock = threading.RLock()
 
-    def build_runtime(self, config: CellConfig | None = None) -> Runtime:
+    def build_runtime(self, config: CellConfig | None = None) -> RemoteRuntime:
+        """The runtime for ``config`` (default: the current one), its control process started
+        and its loop running."""
         config = config or self.config
         profile = config.profile()
-        if self.control_rate_hz is not None:
-            profile = profile.model_copy(update={"control_rate_hz": self.control_rate_hz})
-        return Runtime(profile, config.environment, library=self.skills.library)
+        settings = self.settings
+        if settings.control_rate_hz is not None:
+            profile = profile.model_copy(update={"control_rate_hz": settings.control_rate_hz})
+        return RemoteRuntime(
+            CellArgs(profile, config.environment, self.skills.library, safety=None,
+                     realtime_factor=settings.realtime_factor, priority=settings.loop_priority,
+                     log_format=settings.log_format)
+        )  # fmt: skip
 
     def check(self, services: Services, program: MoveToProgram | ProgramDocument) -> None:
         """Validate ``program`` for the current cell and library; ProgramError naming the
@@ -124,7 +132,10 @@ class CellControl:
             return record
 
     def busy(self, services: Services) -> str | None:
-        """Why the cell cannot be reconfigured now, or None."""
+        """Why the cell cannot be reconfigured now, or None (also when the control process has
+        ended: a new one replaces it)."""
+        if not services.loop.running:
+            return None
         if services.runtime.estop_engaged:  # a new runtime would drop it: release it first
             return "the e-stop is engaged"
         active = services.runtime.active_run_id
@@ -155,14 +166,14 @@ class CellControl:
         """Wait (without the lock, up to ``timeout`` s) while runs that have ended in the
         runtime are still being written by the records thread."""
         deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
+        while time.monotonic() < deadline and services.loop.running:
             open_runs = self.journal.open_runs()
             if not open_runs or not all(services.runtime.run(r).status.final for r in open_runs):
                 return
             time.sleep(0.01)
 
     @staticmethod
-    def _new_viewer(viewer: SceneViewer, runtime: Runtime) -> SceneViewer | None:
+    def _new_viewer(viewer: SceneViewer, runtime: RemoteRuntime) -> SceneViewer | None:
         viewer.stop()
         try:
             new = SceneViewer(runtime, viewer.host, viewer.port)

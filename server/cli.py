@@ -27,6 +27,7 @@ def _serve(args: argparse.Namespace) -> int:
     from server.app import create_app
     from server.settings import Settings
     from server.store import Store, StoreError
+    from server.threaded import without_delay
 
     overrides: dict[str, Any] = {
         key: value
@@ -61,10 +62,11 @@ def _serve(args: argparse.Namespace) -> int:
     print(f"taskbench: API docs   http://{settings.host}:{settings.port}/docs", flush=True)
     if settings.viewer:
         print(f"taskbench: 3D view    http://{settings.host}:{settings.viser_port}/", flush=True)
-    uvicorn.run(
+    config = uvicorn.Config(
         create_app(settings), host=settings.host, port=settings.port, log_level="warning",
         log_config=None,  # keep the handlers configure_logging installed
     )  # fmt: skip
+    uvicorn.Server(config).run(sockets=[without_delay(config.bind_socket())])
     return 0
 
 

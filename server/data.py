@@ -63,7 +63,7 @@ class DataServices:
         except ValidationError as exc:
             log.warning("the stored cell configuration is invalid, using the defaults: %s", exc)
             config = CellConfig(robot=settings.robot)
-        cell = CellControl(config, store.cell, journal, skills, settings.control_rate_hz)
+        cell = CellControl(config, store.cell, journal, skills, settings)
         recorder = Recorder(settings.data_dir / RECORDINGS)
         dispatcher = JobDispatcher(store.jobs, store.quality, cell, programs, skills)
         keeper = RecordKeeper(journal, recorder, store.quality, dispatcher)

@@ -11,6 +11,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 
 from controlcore.skills.program import PROGRAM_KINDS
+from server.cell_process import ControlProcessError
 
 
 def _finite(value: Any) -> Any:
@@ -39,5 +40,15 @@ async def validation_error(_: Request, exc: Exception) -> JSONResponse:
     return JSONResponse({"detail": detail}, status_code=status.HTTP_422_UNPROCESSABLE_CONTENT)
 
 
+async def control_process_error(_: Request, exc: Exception) -> JSONResponse:
+    """The cell's control process does not answer: the service is unavailable, not the
+    request wrong (PUT /cell starts a new one)."""
+    return JSONResponse(
+        {"detail": str(exc)}, status_code=status.HTTP_503_SERVICE_UNAVAILABLE,
+        headers={"Retry-After": "5"},
+    )  # fmt: skip
+
+
 def install(app: FastAPI) -> None:
     app.add_exception_handler(RequestValidationError, validation_error)
+    app.add_exception_handler(ControlProcessError, control_process_error)

@@ -12,9 +12,8 @@ import time
 from typing import Any
 
 from controlcore.runtime.run import RunRecord, RunStatus
-from controlcore.runtime.runtime import Runtime
 from server.hub import Hub
-from server.loop import ControlLoop
+from server.remote import RemoteLoop, RemoteRuntime
 
 
 class EventWatcher:
@@ -22,7 +21,7 @@ class EventWatcher:
     event}, ``force`` {run, ...the safeguard activation}, ``fault`` {reason, errors}."""
 
     def __init__(
-        self, runtime: Runtime, loop: ControlLoop, hub: Hub, scan_period: float = 0.25
+        self, runtime: RemoteRuntime, loop: RemoteLoop, hub: Hub, scan_period: float = 0.25
     ) -> None:
         self.runtime = runtime
         self.loop = loop
@@ -35,9 +34,10 @@ class EventWatcher:
         self._last_scan = -float("inf")
         self._errors = loop.errors
 
-    def follow(self, runtime: Runtime, loop: ControlLoop) -> None:
+    def follow(self, runtime: RemoteRuntime, loop: RemoteLoop) -> None:
         """Watch a new runtime and loop (the cell was rebuilt); runs so far are not news."""
         self.runtime, self.loop = runtime, loop
+        self._errors = loop.errors
         self.reset()
 
     def reset(self) -> None:

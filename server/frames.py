@@ -2,8 +2,9 @@
 and one frame per hub message (``events``, ``identification``, ``synthesis``).
 
 Every frame has ``type``, ``t`` (simulated time [s]) and ``sent_at`` (wall clock when the
-server handed it to the socket [s since epoch]); ``sent_at`` is put in front at send time by
-:func:`stamped`, so a frame encoded once serves every client with the same topics.
+server handed it to the socket [s since epoch]), put in front at send time by :func:`stamped`
+so a frame encoded once serves every client with the same topics. A sample frame also has
+``wall``, the wall clock when its tick started: ``receipt - wall`` is the stream's latency.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ import time
 from typing import Any
 
 from controlcore.robots.kinematics import quat_wxyz
-from controlcore.runtime.runtime import Runtime
+from controlcore.runtime.readers import ActiveView
 from controlcore.runtime.telemetry import Sample
 from server.hub import HUB_TOPICS, Message
 
@@ -24,25 +25,21 @@ TOPICS = (*SAMPLE_TOPICS, *HUB_TOPICS)
 
 class SampleParts:
     """The pieces of one sample's frame, computed once per producer tick (each only when some
-    client's topics need it) and combined per topic set."""
+    client's topics need it) and combined per topic set. ``view``: the active run, read once
+    for the tick (None when idle)."""
 
-    def __init__(self, sample: Sample, runtime: Runtime) -> None:
+    def __init__(self, sample: Sample, view: ActiveView | None) -> None:
         self.sample = sample
-        self.runtime = runtime
-        solve = runtime.active_solve()  # run id and its own last solve, together
-        self.run_id = solve[0] if solve is not None else None
-        self.resolution = solve[1] if solve is not None else None
-        self._status: str | None = None
+        self.view = view
         self._parts: dict[str, dict[str, Any]] = {}
         self._encoded: dict[frozenset[str], str] = {}
 
     def _run(self) -> dict[str, Any] | None:
         """The active run: id, status and the paths of its active skills, root first."""
-        if self.run_id is None:
+        view = self.view
+        if view is None:
             return None
-        if self._status is None:
-            self._status = self.runtime.run(self.run_id).status.value
-        return {"id": self.run_id, "status": self._status, "active": self.runtime.active_paths()}
+        return {"id": view.run_id, "status": view.status.value, "active": view.paths}
 
     def _part(self, topic: str) -> dict[str, Any]:
         if topic not in self._parts:
@@ -58,21 +55,22 @@ class SampleParts:
             return {"tcp": {"position": s.tcp_position.tolist(), "quat_wxyz": rotation}}
         if topic == "wrench":
             return {"wrench": s.wrench.tolist()}
+        view = self.view
         if topic == "constraints":
-            report = self.resolution.report if self.resolution is not None else None
-            tasks = report.tasks if report is not None else ()
+            constraints = view.constraints if view is not None else []
             return {
                 "constraints": [
-                    {"name": t.name, "level": t.level, "residual": t.residual} for t in tasks
+                    {"name": name, "level": level, "residual": residual}
+                    for name, level, residual in constraints
                 ],
                 "limit_scale": s.limit_scale,
                 "damping": s.damping,
             }
         if topic == "band":
-            bands = self.runtime.active_bands()
+            bands = view.bands if view is not None else []
             return {"bands": [{"path": path, **band} for path, band in bands]}
         if topic == "monitors":
-            monitors = self.runtime.active_monitors()
+            monitors = view.monitors if view is not None else []
             return {
                 "monitors": [
                     {"path": p, "event": e, "value": v if math.isfinite(v) else None}
@@ -86,7 +84,8 @@ class SampleParts:
         without ``sent_at``."""
         if topics not in self._encoded:
             frame: dict[str, Any] = {
-                "type": "sample", "seq": self.sample.seq, "t": self.sample.t, "run": self._run(),
+                "type": "sample", "seq": self.sample.seq, "t": self.sample.t,
+                "wall": self.sample.wall, "run": self._run(),
             }  # fmt: skip
             for topic in SAMPLE_TOPICS:
                 if topic in topics:

@@ -9,11 +9,12 @@ state is written.
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from controlcore.errors import UnknownNameError
 from controlcore.runtime.run import RunRecord, RunStatus
-from controlcore.runtime.runtime import Runtime
+from server.cell_process import ControlProcessError
+from server.remote import RemoteRuntime
 from server.store.runs import RunStore, StoredRun
 
 
@@ -39,7 +40,21 @@ class RunJournal:
         with self._lock:
             return list(self._open)
 
-    def poll(self, runtime: Runtime) -> Transitions:
+    def interrupt_open(self, reason: str) -> list[StoredRun]:
+        """End every open run as interrupted with ``reason`` (its runtime is gone)."""
+        ended: list[StoredRun] = []
+        with self._lock:
+            for run_id, (_, name) in list(self._open.items()):
+                stored = self.runs.get(run_id)
+                del self._open[run_id]
+                if stored is None:
+                    continue
+                record = replace(stored.record, status=RunStatus.INTERRUPTED, reason=reason)
+                self.runs.update(record)
+                ended.append(StoredRun(record, name))
+        return ended
+
+    def poll(self, runtime: RemoteRuntime) -> Transitions:
         """Write the status changes of the open runs (records thread)."""
         finished: list[StoredRun] = []
         started: list[RunRecord] = []
@@ -60,12 +75,12 @@ class RunJournal:
                     started.append(record)
         return Transitions(finished, started)
 
-    def get(self, runtime: Runtime, run_id: str) -> StoredRun | None:
+    def get(self, runtime: RemoteRuntime, run_id: str) -> StoredRun | None:
         """The run's current state: live from the runtime while it knows it, else stored."""
         stored = self.runs.get(run_id)
         if stored is None:
             return None
         try:
             return StoredRun(runtime.run(run_id), stored.program_name)
-        except UnknownNameError:
+        except (UnknownNameError, ControlProcessError):  # not in this runtime (any more)
             return stored

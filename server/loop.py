@@ -6,10 +6,8 @@ import logging
 import os
 import threading
 import time
-from collections import deque
 from collections.abc import Callable
 
-import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from controlcore.runtime.runtime import Runtime
@@ -18,7 +16,7 @@ log = logging.getLogger(__name__)
 
 
 class LoopStats(BaseModel):
-    """Timing of the paced control loop over the last ``window`` ticks."""
+    """Timing of the paced control loop over its latest ticks."""
 
     model_config = ConfigDict(frozen=True)
 
@@ -45,7 +43,6 @@ class ControlLoop:
         self,
         runtime: Runtime,
         realtime_factor: float = 1.0,
-        window: int = 2000,
         on_period: Callable[[float], None] | None = None,
         priority: int | None = None,
     ) -> None:
@@ -62,8 +59,6 @@ class ControlLoop:
         self.wall_clock = realtime_factor <= 1.0
         self.on_period = on_period
         self.priority = priority
-        self._periods: deque[float] = deque(maxlen=window)
-        self._ticks_us: deque[float] = deque(maxlen=window)
         self._ticks = 0
         self._overruns = 0
         self._errors = 0
@@ -94,23 +89,6 @@ class ControlLoop:
     def errors(self) -> int:
         return self._errors
 
-    def stats(self) -> LoopStats:
-        periods = np.array(self._periods) * 1e3
-        ticks = np.array(self._ticks_us)
-        if periods.size == 0:
-            periods = np.zeros(1)
-        return LoopStats(
-            running=self.running,
-            ticks=self._ticks,
-            period_target_ms=self.period * 1e3,
-            period_p50_ms=float(np.percentile(periods, 50)),
-            period_p99_ms=float(np.percentile(periods, 99)),
-            period_max_ms=float(periods.max()),
-            tick_p99_us=float(np.percentile(ticks, 99)) if ticks.size else 0.0,
-            overruns=self._overruns,
-            errors=self._errors,
-        )
-
     def _set_priority(self) -> None:
         if self.priority is None:
             return
@@ -135,7 +113,6 @@ class ControlLoop:
                 next_deadline = now
             if last_start is not None:
                 gap = now - last_start
-                self._periods.append(gap)
                 if self.on_period is not None:
                     self.on_period(gap)
                 if gap > 2.0 * period and self.wall_clock:  # a robot ran on stale commands
@@ -150,6 +127,5 @@ class ControlLoop:
                     self.runtime.fault("internal error in the control tick (see the server log)")
                 except Exception:
                     log.exception("failing the run after a tick error failed too")
-            self._ticks_us.append((time.perf_counter() - now) * 1e6)
             self._ticks += 1
             next_deadline += period

@@ -1,7 +1,7 @@
 """Prometheus metrics of one app, in its own registry (no process-global state).
 
-The control loop observes its period into a histogram (a few microseconds per tick); counts
-and queue depths are read from the live objects when ``/metrics`` is scraped.
+The control process counts the loop's periods into a histogram in shared memory; it, the
+counts and the queue depths are read from the live objects when ``/metrics`` is scraped.
 """
 
 from __future__ import annotations
@@ -18,25 +18,25 @@ from prometheus_client import (
     Histogram,
     generate_latest,
 )
-from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily, Metric
+from prometheus_client.core import (
+    CounterMetricFamily,
+    GaugeMetricFamily,
+    HistogramMetricFamily,
+    Metric,
+)
 from prometheus_client.registry import Collector
+from prometheus_client.utils import floatToGoString
 
 if TYPE_CHECKING:
+    from server.remote import RemoteLoop
     from server.services import Services
 
-PERIOD_BUCKETS = (0.5, 0.8, 0.9, 0.95, 0.98, 1.02, 1.05, 1.1, 1.2, 1.5, 2.0, 5.0)  # x target
 HTTP_BUCKETS = (0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 10.0)
 
 
 class Metrics:
-    def __init__(self, period_target: float) -> None:
+    def __init__(self) -> None:
         self.registry = CollectorRegistry(auto_describe=True)
-        self.loop_period = Histogram(
-            "taskbench_loop_period_seconds",
-            "Wall-clock time between the starts of consecutive control ticks.",
-            buckets=[period_target * f for f in PERIOD_BUCKETS],
-            registry=self.registry,
-        )
         self.http_requests = Counter(
             "taskbench_http_requests",
             "HTTP requests by method, route template and status.",
@@ -66,6 +66,7 @@ class _LiveCollector(Collector):
     def collect(self) -> Iterator[Metric]:
         loop, runtime = self.services.loop, self.services.runtime
         broadcaster = self.services.broadcaster
+        yield loop_period(loop)
         yield CounterMetricFamily("taskbench_loop_ticks", "Control ticks run.", value=loop.ticks)
         yield CounterMetricFamily(
             "taskbench_loop_overruns",
@@ -107,6 +108,18 @@ class _LiveCollector(Collector):
             "Stream clients closed for not keeping up.",
             value=dropped,
         )
+
+
+def loop_period(loop: RemoteLoop) -> HistogramMetricFamily:
+    """The loop's period histogram; the buckets are fractions of the target period."""
+    counts, total = loop.histogram()
+    bounds = [floatToGoString(b) for b in loop.buckets] + ["+Inf"]
+    return HistogramMetricFamily(
+        "taskbench_loop_period_seconds",
+        "Wall-clock time between the starts of consecutive control ticks.",
+        buckets=list(zip(bounds, counts, strict=True)),
+        sum_value=total,
+    )
 
 
 router = APIRouter(tags=["operations"])

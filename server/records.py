@@ -51,6 +51,13 @@ class RecordKeeper:
 
     def tick(self, services: Services) -> None:
         runtime = services.runtime
+        if not services.loop.running:  # the control process ended: its runs cannot go on
+            ended = self.journal.interrupt_open("the control process ended")
+            if ended:
+                log.error("the control process has ended; %d open runs interrupted", len(ended))
+            for run in ended:
+                self._close(services, run)
+            return
         self.recorder.poll(runtime)
         transitions = self.journal.poll(runtime)
         for run in transitions.finished:

@@ -1,5 +1,6 @@
-"""Serve an app with uvicorn from a thread of this process (tests and benchmarks that need a
-real socket but want to look inside the running app)."""
+"""Serving an app with uvicorn: the listening socket both ways use, and serving from a thread
+of this process (tests and benchmarks that need a real socket but want to look inside the
+running app)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,14 @@ import uvicorn
 from fastapi import FastAPI
 
 
+def without_delay(listener: socket.socket) -> socket.socket:
+    """``listener`` with Nagle's algorithm off, which the connections it accepts inherit: else
+    a response written as head and body waits for the client's delayed acknowledgement of the
+    head, 40 ms on Linux, on every request of a kept-alive connection."""
+    listener.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    return listener
+
+
 @contextmanager
 def serve_in_thread(
     app: FastAPI, send_buffer: int | None = None, timeout: float = 60.0
@@ -20,7 +29,7 @@ def serve_in_thread(
     """Serve ``app`` on a free loopback port until the block ends; yields the port.
     ``send_buffer`` [bytes] fixes the connections' kernel send buffer (no autotuning), so a
     client that stops reading blocks the server's writes after that much data."""
-    listener = socket.socket()
+    listener = without_delay(socket.socket())
     if send_buffer is not None:  # accepted connections inherit it
         listener.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, send_buffer)
     listener.bind(("127.0.0.1", 0))

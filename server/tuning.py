@@ -24,7 +24,6 @@ from controlcore.errors import RuntimeStateError, UnknownNameError
 from controlcore.identification.job import IdentificationJob, IdentificationSpec, model_dict
 from controlcore.identification.kernel import warm_up
 from controlcore.identification.modal import ModalModel
-from controlcore.runtime.runtime import Runtime
 from controlcore.runtime.tuning import TuningHost
 from controlcore.synthesis.arf_matrices import DiscreteArf
 from controlcore.synthesis.plant import plant_from_modal
@@ -33,6 +32,7 @@ from controlcore.synthesis.service import JobStatus, SynthesisRequest, Synthesis
 from controlcore.synthesis.simulation import simulate_step
 from controlcore.synthesis.store import ControllerStore
 from server.hub import Hub
+from server.remote import RemoteRuntime
 from server.store.artifacts import ArtifactStore
 
 log = logging.getLogger(__name__)
@@ -71,7 +71,7 @@ class Synthesis:
 class TuningService:
     def __init__(
         self,
-        runtime: Callable[[], Runtime],
+        runtime: Callable[[], RemoteRuntime],
         hub: Hub,
         store: ControllerStore,
         synthesis_time_limit: float = 30.0,
@@ -207,14 +207,14 @@ class TuningService:
         return self.synthesis.cancel(synthesis.job_id)
 
     # --- the thread -------------------------------------------------------------------------------
-    def _host_for(self, runtime: Runtime) -> TuningHost:
+    def _host_for(self, runtime: RemoteRuntime) -> TuningHost:
         """The tuning host of the current runtime (a new one after the cell was rebuilt)."""
         if self._host is None or self._host.runtime is not runtime:
             self._host = TuningHost(runtime, self.synthesis, self.time_limit)
             self._republish(runtime)
         return self._host
 
-    def _republish(self, runtime: Runtime) -> None:
+    def _republish(self, runtime: RemoteRuntime) -> None:
         """The controllers applied before for this robot, on the new runtime's board."""
         if self.applied is None:
             return

@@ -14,14 +14,14 @@ import yourdfpy
 from viser.extras import ViserUrdf
 
 from controlcore.robots.kinematics import quat_wxyz
-from controlcore.runtime.runtime import Runtime
 from controlcore.sim.scene import LatchFixtureSpec
+from server.remote import RemoteRuntime
 
 log = logging.getLogger(__name__)
 
 
 class SceneViewer:
-    def __init__(self, runtime: Runtime, host: str, port: int, rate_hz: float = 30.0) -> None:
+    def __init__(self, runtime: RemoteRuntime, host: str, port: int, rate_hz: float = 30.0) -> None:
         self.runtime = runtime
         self.host = host
         self.port = port

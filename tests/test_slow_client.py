@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import pytest
 
 from server.app import create_app
-from server.metrics import Metrics
+from server.metrics import Metrics, loop_period
 from server.services import Services
 from server.threaded import serve_in_thread
 from tests.serving import ADMIN_TOKEN, app_settings
@@ -55,12 +55,11 @@ class Timing:
 def snapshot(live: Live) -> Timing:
     target = live.services.loop.period
     count = late_le = 0.0
-    for family in live.metrics.loop_period.collect():
-        for s in family.samples:
-            if s.name.endswith("_count"):
-                count = s.value
-            elif s.name.endswith("_bucket") and abs(float(s.labels["le"]) - 1.1 * target) < 1e-9:
-                late_le = s.value
+    for s in loop_period(live.services.loop).samples:
+        if s.name.endswith("_count"):
+            count = s.value
+        elif s.name.endswith("_bucket") and abs(float(s.labels["le"]) - 1.1 * target) < 1e-9:
+            late_le = s.value
     return Timing(int(count), int(count - late_le), live.services.loop.overruns)
 
 

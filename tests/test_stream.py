@@ -41,9 +41,10 @@ def test_a_topic_subset_carries_only_its_fields(client: TestClient) -> None:
         assert len(frame["q"]) == 6 and len(frame["qd"]) == 6
         assert "tcp" not in frame and "wrench" not in frame and "constraints" not in frame
         assert frame["t"] > 0 and abs(frame["sent_at"] - time.time()) < 5.0
+        assert frame["wall"] <= frame["sent_at"] < frame["wall"] + 5.0  # the tick came first
     with client.websocket_connect("/api/v1/stream?topics=wrench,tool&rate=50") as ws:
         frame = ws.receive_json()
-    assert set(frame) == {"type", "seq", "t", "sent_at", "run", "wrench", "tcp"}
+    assert set(frame) == {"type", "seq", "t", "wall", "sent_at", "run", "wrench", "tcp"}
 
 
 def test_an_unknown_topic_is_refused_by_name(client: TestClient) -> None:

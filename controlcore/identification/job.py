@@ -28,7 +28,7 @@ from controlcore.identification.iekf import IdentifyingEKF, IEKFSettings
 from controlcore.identification.modal import ModalModel
 
 if TYPE_CHECKING:
-    from controlcore.runtime.runtime import Runtime
+    from controlcore.runtime.access import RuntimeAccess
 
 AXES = {"x": 0, "y": 1, "z": 2, "rx": 3, "ry": 4, "rz": 5}
 HISTORY = 2000  # evaluations kept for plots
@@ -199,7 +199,7 @@ class IdentificationJob:
         self._io = np.zeros((2 * window, 2))  # the last inputs and outputs, for the simulation
         self._io_count = 0
 
-    def poll(self, runtime: Runtime) -> Reading | None:
+    def poll(self, runtime: RuntimeAccess) -> Reading | None:
         """Feed the rows the runtime's telemetry gained since the last poll and publish the
         windowed error under the spec's model name; returns the newest reading, if any."""
         if self._cursor == 0:

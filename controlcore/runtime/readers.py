@@ -12,7 +12,7 @@ from typing import Any
 import pinocchio as pin
 
 from controlcore.itasc.resolver import Resolution
-from controlcore.runtime.run import RunRecord
+from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.skills.executor import ForceReading, ProgramExecutor
 from controlcore.skills.move_to import MoveToSkill
 
@@ -23,6 +23,18 @@ class _Active:
     skill: MoveToSkill | ProgramExecutor
     t0: float
     resolution: Resolution | None = None  # of this run's last tick
+
+
+@dataclass(frozen=True)
+class ActiveView:
+    """The active run as the live stream shows it, read from one reference (plain data)."""
+
+    run_id: str
+    status: RunStatus
+    paths: list[str]  # active skills, root first
+    bands: list[tuple[str, dict[str, float | int]]]  # (path, PPC band state)
+    monitors: list[tuple[str, str, float]]  # (path, event, current value)
+    constraints: list[tuple[str, int, float]]  # (name, level, residual) of the last solve
 
 
 class ActiveRunReaders:
@@ -84,6 +96,22 @@ class ActiveRunReaders:
     def active_run_id(self) -> str | None:
         active = self._active
         return active.record.id if active is not None else None
+
+    def active_view(self) -> ActiveView | None:
+        """All of the above the stream shows, of one run (any thread); None when idle."""
+        active = self._active
+        if active is None:
+            return None
+        program = active.skill if isinstance(active.skill, ProgramExecutor) else None
+        report = active.resolution.report if active.resolution is not None else None
+        return ActiveView(
+            run_id=active.record.id,
+            status=active.record.status,
+            paths=[path for path, _ in program.active_nodes()] if program is not None else [],
+            bands=program.bands() if program is not None else [],
+            monitors=program.monitor_values() if program is not None else [],
+            constraints=[(t.name, t.level, t.residual) for t in report.tasks] if report else [],
+        )
 
     def _watched(self) -> bool:
         selector = self._watch

@@ -74,7 +74,10 @@ class Runtime(ActiveRunReaders):
         telemetry_capacity: int = 8192,
         library: SkillLibrary | None = None,
         safety: SafetyConfig | None = None,
+        telemetry_buffer: memoryview | None = None,
     ) -> None:
+        """``telemetry_buffer``: memory for the telemetry ring (see :class:`TelemetryRing`),
+        e.g. shared with the processes that read it."""
         self.profile = load_profile(profile) if isinstance(profile, str) else profile
         self.description = load_description(self.profile)
         self.cell_spec = cell or CellSpec()
@@ -91,7 +94,7 @@ class Runtime(ActiveRunReaders):
         self.tool_gravity = ToolGravity.of(self.profile.tool)  # skills see the contact wrench
         self.ft_bias = np.zeros(6)  # sensor offset, removed from every reading [N, N m]
         self._warm_up()
-        self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity)
+        self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity, telemetry_buffer)
         self.dt = self.profile.control_period
         self._commands: queue.SimpleQueue[_Start | _Stop | _Signal] = queue.SimpleQueue()
         self._book = RunBook()
@@ -175,6 +178,10 @@ class Runtime(ActiveRunReaders):
     def runs(self) -> list[RunRecord]:
         return self._book.copies()
 
+    def run_changes(self, since: int) -> tuple[int, list[RunRecord], list[str]]:
+        """The records changed after version ``since`` (see :meth:`RunBook.changes`)."""
+        return self._book.changes(since)
+
     def signal(self, event: str) -> None:
         """Raise an external event for the active program (any thread)."""
         self._commands.put(_Signal(event))
@@ -236,7 +243,7 @@ class Runtime(ActiveRunReaders):
 
     # --- the control tick (one thread only) ----------------------------------------------------
     def step(self) -> None:
-        started = time.perf_counter()
+        started, wall = time.perf_counter(), time.time()
         self._apply_commands()
         m = self._measurement
         kin = self.kinematics
@@ -263,7 +270,7 @@ class Runtime(ActiveRunReaders):
         self._seq += 1
         self.telemetry.append(
             Sample(
-                self._seq, m.t, (time.perf_counter() - started) * 1e6, m.q, m.qd,
+                self._seq, m.t, wall, (time.perf_counter() - started) * 1e6, m.q, m.qd,
                 q_true, qd, tcp_position, tcp_rotation, tared,
                 scale, residual, damping, deflection, jacobian @ qd, jacobian @ m.qd,
                 self._watched(),

@@ -1,12 +1,13 @@
 """Telemetry ring buffer: the control tick writes one sample per cycle, readers take copies.
 
-The lock is held only while one row is copied in or out, never across a physics step, so a
-slow reader cannot stall the loop.
+There is one writer and no lock: the writer fills a row, then advances the count; a reader
+copies the rows the count names, then reads the count again and drops any row the writer may
+have begun to overwrite meanwhile. So a reader never stalls the tick, and the ring can live in
+memory shared with other processes (``buffer``), which read it the same way.
 """
 
 from __future__ import annotations
 
-import threading
 from typing import NamedTuple
 
 import numpy as np
@@ -18,6 +19,7 @@ Vector = NDArray[np.float64]
 class Sample(NamedTuple):
     seq: int  # tick counter since the runtime started
     t: float  # simulated time [s]
+    wall: float  # wall clock when the tick started [s since epoch]
     tick_us: float  # compute time of the tick (without the wait of a paced loop) [us]
     q: Vector  # measured joint positions (nq,) [rad]
     qd: Vector  # measured joint velocities (nq,) [rad/s]
@@ -41,6 +43,7 @@ def _dtype(nq: int) -> np.dtype:
         [
             ("seq", np.int64),
             ("t", np.float64),
+            ("wall", np.float64),
             ("tick_us", np.float64),
             ("q", np.float64, (nq,)),
             ("qd", np.float64, (nq,)),
@@ -60,51 +63,68 @@ def _dtype(nq: int) -> np.dtype:
     )
 
 
+HEADER_BYTES = 64  # the count (int64), padded so the rows start on a cache line
+
+
 class TelemetryRing:
-    def __init__(self, nq: int, capacity: int = 8192) -> None:
+    def __init__(self, nq: int, capacity: int = 8192, buffer: memoryview | None = None) -> None:
+        """``buffer``: memory of at least :meth:`nbytes` to lay the ring over (zeroed), e.g. a
+        ``multiprocessing.RawArray`` shared with readers in other processes; by default the
+        ring allocates its own."""
         if capacity < 2:
             raise ValueError(f"capacity must be >= 2, got {capacity}")
         self.capacity = capacity
-        self._buf = np.zeros(capacity, dtype=_dtype(nq))
-        self._count = 0  # samples written in total
-        self._lock = threading.Lock()
+        self._slots = capacity + 1  # one more than kept: the slot the writer fills next
+        size = self.nbytes(nq, capacity)
+        raw = np.zeros(size, np.uint8) if buffer is None else np.frombuffer(buffer, np.uint8)
+        if raw.size < size:
+            raise ValueError(f"buffer holds {raw.size} bytes, the ring needs {size}")
+        self._count_cell = raw[:8].view(np.int64)  # samples written in total
+        self._buf = raw[HEADER_BYTES:size].view(_dtype(nq))
+
+    @staticmethod
+    def nbytes(nq: int, capacity: int) -> int:
+        return HEADER_BYTES + (capacity + 1) * _dtype(nq).itemsize
 
     def append(self, s: Sample) -> None:
+        """Write one sample (the one writer only)."""
         row = (
-            s.seq, s.t, s.tick_us, s.q, s.qd, s.q_true, s.qd_cmd,
+            s.seq, s.t, s.wall, s.tick_us, s.q, s.qd, s.q_true, s.qd_cmd,
             s.tcp_position, s.tcp_rotation, s.wrench, s.limit_scale, s.top_residual, s.damping,
             s.plate_deflection, s.twist_cmd, s.twist, s.watched,
         )  # fmt: skip
-        with self._lock:
-            self._buf[self._count % self.capacity] = row
-            self._count += 1
+        count = int(self._count_cell[0])
+        self._buf[count % self._slots] = row
+        self._count_cell[0] = count + 1  # the row is complete before readers may take it
 
     @property
     def count(self) -> int:
-        return self._count
+        return int(self._count_cell[0])
 
     def latest(self) -> Sample | None:
-        with self._lock:
-            if self._count == 0:
-                return None
-            row = self._buf[(self._count - 1) % self.capacity].copy()
-        return _to_sample(row)
+        rows, _ = self._copy(max(self.count - 1, 0))
+        return _to_sample(rows[-1]) if rows.size else None
 
     def since(self, count: int) -> tuple[np.ndarray, int]:
         """Rows written after the first ``count`` samples (at most ``capacity``), oldest first,
         as a structured array copy, and the new count to pass next time."""
-        with self._lock:
-            total = self._count
-            start = max(count, total - self.capacity)
-            idx = np.arange(start, total) % self.capacity
-            rows = self._buf[idx].copy()
-        return rows, total
+        return self._copy(count)
+
+    def _copy(self, count: int) -> tuple[np.ndarray, int]:
+        total = self.count
+        start = max(count, total - self.capacity)
+        rows = self._buf[np.arange(start, total) % self._slots]  # a copy
+        # the writer may have begun row ``after`` meanwhile, in the slot of row after - slots
+        after = self.count
+        valid = max(start, after + 1 - self._slots)
+        return rows[valid - start :], total
 
 
 def _to_sample(row: np.void) -> Sample:
     return Sample(
         seq=int(row["seq"]),
         t=float(row["t"]),
+        wall=float(row["wall"]),
         tick_us=float(row["tick_us"]),
         q=np.array(row["q"]),
         qd=np.array(row["qd"]),

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from controlcore.identification.job import IdentificationJob
-from controlcore.runtime.runtime import Runtime
+from controlcore.runtime.access import RuntimeAccess
 from controlcore.skills.board import ControllerRequest
 from controlcore.synthesis.plant import plant_from_modal
 from controlcore.synthesis.service import SynthesisRequest, SynthesisService
@@ -39,7 +39,7 @@ class Tuning:
 
 
 class TuningHost:
-    def __init__(self, runtime: Runtime, service: SynthesisService, time_limit: float = 30.0):
+    def __init__(self, runtime: RuntimeAccess, service: SynthesisService, time_limit: float = 30.0):
         self.runtime = runtime
         self.service = service
         self.time_limit = time_limit

@@ -23,6 +23,7 @@ from controlcore.runtime.run import RunRecord
 from controlcore.runtime.runtime import Runtime
 from controlcore.sensing.tool_gravity import GRAVITY
 from server.recording.recording import BandSamples, Recording, find_gaps
+from server.remote import RemoteRuntime
 
 log = logging.getLogger(__name__)
 
@@ -45,7 +46,7 @@ class Recorder:
         self.directory = directory
         directory.mkdir(parents=True, exist_ok=True)
         self.keep_recent = keep_recent
-        self._runtime: Runtime | None = None
+        self._runtime: Runtime | RemoteRuntime | None = None
         self._count = 0
         self._last_t = -np.inf
         self._recent: deque[np.ndarray] = deque()
@@ -56,7 +57,7 @@ class Recorder:
     def path(self, run_id: str) -> Path:
         return self.directory / f"{run_id}.npz"
 
-    def poll(self, runtime: Runtime) -> None:
+    def poll(self, runtime: Runtime | RemoteRuntime) -> None:
         """Read the ring's new rows (records thread only)."""
         if runtime is not self._runtime:  # a new cell: from the oldest row its ring holds
             self._discard()
@@ -90,7 +91,7 @@ class Recorder:
             rows[rows["t"] >= started_at].tofile(capture.file)
         self._capture = capture
 
-    def finish(self, runtime: Runtime, record: RunRecord) -> Recording | None:
+    def finish(self, runtime: Runtime | RemoteRuntime, record: RunRecord) -> Recording | None:
         """Close the capture of the ended run ``record`` and write its recording; None if the
         run never started."""
         if record.started_at is None or record.ended_at is None:
@@ -121,7 +122,7 @@ class Recorder:
         return recording
 
     @staticmethod
-    def _contact_force(runtime: Runtime, rows: np.ndarray) -> np.ndarray:
+    def _contact_force(runtime: Runtime | RemoteRuntime, rows: np.ndarray) -> np.ndarray:
         """World-axes contact force of each row: the tared sensor force turned to world axes
         less the tool's weight (as ``ToolGravity.contact``, vectorized; sensor axes are the
         tool centre point's)."""

@@ -93,17 +93,17 @@ class CurrentRun(BaseModel):
 def current_run(services: ServicesDep) -> CurrentRun:
     """The live state of the active run (none while idle): record, monitors, force bands."""
     runtime = services.runtime
-    run_id, now = runtime.active_run_id, runtime.time
-    stored = services.data.journal.get(runtime, run_id) if run_id is not None else None
-    if stored is None:
+    view, now = runtime.active_view(), runtime.time
+    stored = services.data.journal.get(runtime, view.run_id) if view is not None else None
+    if view is None or stored is None:
         return CurrentRun(run=None, sim_time=now, elapsed=None, monitors=[], bands=[])
     started = stored.record.started_at
     return CurrentRun(
         run=RunOut.of(stored.record, stored.program_name),
         sim_time=now,
         elapsed=now - started if started is not None else None,
-        monitors=[{"path": p, "event": e, "value": v} for p, e, v in runtime.active_monitors()],
-        bands=[{"path": p, **band} for p, band in runtime.active_bands()],
+        monitors=[{"path": p, "event": e, "value": v} for p, e, v in view.monitors],
+        bands=[{"path": p, **band} for p, band in view.bands],
     )
 
 

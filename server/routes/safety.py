@@ -47,9 +47,9 @@ def state(services: Services) -> SafetyState:
         force_limit=safety.force_limit,
         torque_limit=safety.torque_limit,
         watchdog_cycles=safety.config.watchdog_cycles,
-        workspace_min=safety.workspace_min.tolist(),
-        workspace_max=safety.workspace_max.tolist(),
-        events=[SafetyEventOut(**e.as_dict()) for e in safety.events()],
+        workspace_min=safety.workspace_min,
+        workspace_max=safety.workspace_max,
+        events=[SafetyEventOut(**e.as_dict()) for e in safety.events],
     )
 
 

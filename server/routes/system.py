@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Depends
+from fastapi import APIRouter, Depends, Response
+from fastapi import status as http
 
 import controlcore
 from server.schemas import Health, Status
@@ -13,8 +14,15 @@ from server.services import Services, get_services
 router = APIRouter(tags=["system"])
 
 
-@router.get("/health")
-def health() -> Health:
+@router.get(
+    "/health",
+    responses={503: {"model": Health, "description": "the cell's control process has ended"}},
+)
+def health(services: Annotated[Services, Depends(get_services)], response: Response) -> Health:
+    """``ok`` while the cell's control loop runs (what a container health check asks)."""
+    if not services.loop.running:
+        response.status_code = http.HTTP_503_SERVICE_UNAVAILABLE
+        return Health(status="the control process has ended", version=controlcore.__version__)
     return Health(status="ok", version=controlcore.__version__)
 
 
