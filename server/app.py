@@ -128,9 +128,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             tuning.close()
             sweeps.close()
             data.stop()
-            services.runtime.close()
             if services.viewer is not None:
                 services.viewer.stop()
+            services.runtime.close()  # last: the others read it until they stop
             gc.unfreeze()
 
     app = FastAPI(

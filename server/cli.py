@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 from pathlib import Path
@@ -66,7 +67,8 @@ def _serve(args: argparse.Namespace) -> int:
         create_app(settings), host=settings.host, port=settings.port, log_level="warning",
         log_config=None,  # keep the handlers configure_logging installed
     )  # fmt: skip
-    uvicorn.Server(config).run(sockets=[without_delay(config.bind_socket())])
+    with contextlib.suppress(KeyboardInterrupt):  # Ctrl+C: uvicorn has shut down by then
+        uvicorn.Server(config).run(sockets=[without_delay(config.bind_socket())])
     return 0
 
 
