@@ -21,10 +21,8 @@ from typing import Any
 import numpy as np
 
 from controlcore.errors import RuntimeStateError
-from controlcore.itasc.features.pose import PoseFeature
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
-from controlcore.itasc.task import Task
 from controlcore.robots.description import load_description
 from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
@@ -32,8 +30,8 @@ from controlcore.runtime.readers import ActiveRunReaders, _Active
 from controlcore.runtime.run import RunRecord, RunStatus
 from controlcore.runtime.run_book import RunBook
 from controlcore.runtime.safety import Fault, FaultKind, SafetyConfig, SafetyEvent, SafetyMonitor
+from controlcore.runtime.startup import tare, warm_up
 from controlcore.runtime.telemetry import Sample, TelemetryRing
-from controlcore.sensing.bias import estimate_bias
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
 from controlcore.sim.scene import CellSpec, cell_frames
@@ -93,7 +91,13 @@ class Runtime(ActiveRunReaders):
         self.library = library if library is not None else SkillLibrary.load()
         self.tool_gravity = ToolGravity.of(self.profile.tool)  # skills see the contact wrench
         self.ft_bias = np.zeros(6)  # sensor offset, removed from every reading [N, N m]
-        self._warm_up()
+        warm_up(
+            self.kinematics,
+            np.asarray(self.profile.home, dtype=float),
+            self.frames,
+            self.resolver,
+            self.tool_gravity,
+        )  # the first tick of a run does not wait
         self.telemetry = TelemetryRing(self.kinematics.nq, telemetry_capacity, telemetry_buffer)
         self.dt = self.profile.control_period
         self._commands: queue.SimpleQueue[_Start | _Stop | _Signal] = queue.SimpleQueue()
@@ -115,31 +119,11 @@ class Runtime(ActiveRunReaders):
         self.tare()  # the robot zeroes its F/T sensor at start
 
     def tare(self, seconds: float = 0.1) -> None:
-        """Zero the F/T sensor: hold still for ``seconds`` of simulated time in free space and
-        take the mean reading less the tool's weight as the bias (control thread only; the
-        telemetry does not record these cycles)."""
-        kin = self.kinematics
-        wrenches, rotations = [], []
-        zero = np.zeros(kin.nv)
-        for _ in range(max(1, round(seconds / self.dt))):
-            m = self.cell.step(zero)
-            kin.update(m.q)
-            wrenches.append(m.wrench)
-            rotations.append(kin.placement(SENSOR_FRAME)[1])
-        self._measurement = m
-        self.ft_bias = estimate_bias(wrenches, rotations, self.tool_gravity)
-
-    def _warm_up(self) -> None:
-        """Load the compiled solver kernels now, so the first tick of a run does not wait."""
-        kin = self.kinematics
-        kin.update(np.asarray(self.profile.home, dtype=float))
-        PoseFeature(TCP_FRAME, self.frames.resolve("world", TCP_FRAME)).jacobian(kin)
-        self.tool_gravity.contact(np.zeros(6), np.eye(3))
-        jac = kin.jacobian(TCP_FRAME)
-        for rows in (jac, np.array(jac)):  # read-only (shared) and private Jacobians
-            task = Task.unweighted("warm-up", rows, np.zeros(6))
-            self.resolver.resolve([[task]], kin.lower * 0.0)
-            self.resolver.resolve([[task], [task]], kin.lower * 0.0)
+        """Zero the F/T sensor: hold still for ``seconds`` of simulated time in free space
+        (control thread only; the telemetry does not record these cycles)."""
+        cycles = round(seconds / self.dt)
+        self._measurement, self.ft_bias = tare(self.cell, self.kinematics, self.tool_gravity,
+                                               cycles)  # fmt: skip
 
     # --- called from any thread -------------------------------------------------------------
     def submit(self, program: MoveToProgram | ProgramDocument) -> RunRecord:
