@@ -14,7 +14,6 @@ from pydantic import ValidationError
 
 from controlcore.errors import TaskbenchError
 from controlcore.robots.profile import available_profiles
-from controlcore.skills.program import PROGRAM_KINDS
 
 
 def _location(root: str, loc: tuple[int | str, ...]) -> str:
@@ -127,8 +126,10 @@ def _run(args: argparse.Namespace) -> int:
         print(f"taskbench: cannot read {args.program}: {exc}", file=sys.stderr)
         return 2
     except ValidationError as exc:
+        from server.errors import untagged
+
         for error in exc.errors():
-            loc = [p for p in error["loc"] if p not in PROGRAM_KINDS]  # drop the union's tag
+            loc = untagged(list(error["loc"]), ())  # the union's tag dropped
             print(f"taskbench: {_location('program', tuple(loc))}: {error['msg']}",
                   file=sys.stderr)  # fmt: skip
         return 2

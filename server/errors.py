@@ -25,17 +25,23 @@ def _finite(value: Any) -> Any:
     return value
 
 
-def _untagged(loc: list[Any]) -> list[Any]:
-    """Drop the union tag pydantic puts after ``program`` (``body.program.move_to.x``), so a
-    location names the field as the client wrote it."""
-    if len(loc) > 2 and loc[:2] == ["body", "program"] and loc[2] in PROGRAM_KINDS:
-        return [*loc[:2], *loc[3:]]
+RUN_PROGRAM = ("body", "program")  # where a run request holds its program
+
+
+def untagged(loc: list[Any], union: tuple[Any, ...] = RUN_PROGRAM) -> list[Any]:
+    """Drop the tag pydantic puts after the program union at ``union``
+    (``body.program.move_to.x`` -> ``body.program.x``; ``union`` is ``("body",)`` for a
+    whole-body program, ``()`` for a program file), so a location names the field as the
+    client wrote it."""
+    n = len(union)
+    if len(loc) > n and tuple(loc[:n]) == union and loc[n] in PROGRAM_KINDS:
+        return [*loc[:n], *loc[n + 1 :]]
     return loc
 
 
 async def validation_error(_: Request, exc: Exception) -> JSONResponse:
     errors = exc.errors() if isinstance(exc, RequestValidationError) else []
-    errors = [{**e, "loc": _untagged(list(e.get("loc", ())))} for e in errors]
+    errors = [{**e, "loc": untagged(list(e.get("loc", ())))} for e in errors]
     detail = _finite(jsonable_encoder(errors, custom_encoder={Exception: str}))
     return JSONResponse({"detail": detail}, status_code=status.HTTP_422_UNPROCESSABLE_CONTENT)
 

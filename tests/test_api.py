@@ -161,7 +161,9 @@ def test_openapi_and_workbench_page_are_served(client: TestClient) -> None:
     assert client.get("/web/app.js").status_code == 200
 
 
-def app_settings_come_from_the_environment(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+def test_settings_come_from_the_environment(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
     monkeypatch.setenv("TASKBENCH_PORT", "9123")
     monkeypatch.setenv("TASKBENCH_DATA_DIR", str(tmp_path))
     monkeypatch.setenv("TASKBENCH_ROBOT", "panda")

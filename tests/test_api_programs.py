@@ -120,6 +120,11 @@ def test_validate_reports_the_paths_a_run_request_gets(api: TestClient) -> None:
     assert ["body", "program", "root", "skil"] in [
         e["loc"] for e in api.post(f"{API}/runs", json=typo).json()["detail"]
     ]
+    quick = {"program": {"kind": "move_to", "target": {"position": [0.4, 0.0]}}}
+    result = api.post(f"{API}/programs/validate", json=quick).json()
+    run_locs = [e["loc"] for e in api.post(f"{API}/runs", json=quick).json()["detail"]]
+    assert [e["loc"] for e in result["errors"]] == run_locs
+    assert run_locs[0][:4] == ["body", "program", "target", "position"]
     stored = api.post(f"{API}/programs", json=press_part())
     assert stored.json()["parameters"]["force"]["unit"] == "N"
     override = {"program_name": "press part", "parameters": {"forse": 3.0}}

@@ -51,7 +51,8 @@ def test_estop_faults_the_run_and_blocks_new_ones_until_reset(client: TestClient
     assert client.post("/api/v1/estop/reset").json()["estop_engaged"] is False
     assert client.post("/api/v1/estop/reset").status_code == 409  # not engaged any more
     again = client.post("/api/v1/runs", json=SLOW_MOVE).json()["id"]
-    assert wait_for(client, again, {"running", "succeeded"})["status"] in ("running", "succeeded")
+    done = {"succeeded", "failed", "stopped", "faulted", "interrupted"}
+    assert wait_for(client, again, done)["status"] == "succeeded"
 
 
 def test_estop_reason_is_checked(client: TestClient) -> None:

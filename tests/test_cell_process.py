@@ -218,4 +218,3 @@ def test_an_answer_that_comes_too_late_is_not_taken_for_the_next_one(
     with remote.process._lock:  # a call whose caller gave up: its answer is still to come
         remote.process._conn.send((10**9, "board.model_errors", ()))
     assert remote.board.model_error("late") == 0.5  # its own answer, not the dict
-    assert remote.active_run_id is None or isinstance(remote.active_run_id, str)

@@ -73,7 +73,6 @@ def test_a_killed_server_comes_back_with_program_job_and_interrupted_run(tmp_pat
         queued = call(port, "/jobs", {"program_name": "long hold"}, {"Idempotency-Key": "part-8"})
         run_id = wait(port, f"/jobs/{job['id']}", "running")["run_id"]
         wait(port, f"/runs/{run_id}", "running")
-        time.sleep(0.3)  # the records thread has written "running"
     finally:
         process.send_signal(signal.SIGKILL)
         process.wait(10)

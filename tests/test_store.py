@@ -40,7 +40,8 @@ def test_a_database_of_a_newer_taskbench_is_refused_with_the_versions(tmp_path: 
     Database(path).close()
     with sqlite3.connect(path) as conn:
         conn.execute("INSERT INTO schema_version VALUES (99, 'future', 0)")
-    with pytest.raises(StoreError, match=r"schema version 99, newer .* \(up to 1\)"):
+    newest = max(m.version for m in MIGRATIONS)
+    with pytest.raises(StoreError, match=rf"schema version 99, newer .* \(up to {newest}\)"):
         Database(path)
 
 

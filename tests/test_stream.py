@@ -92,7 +92,10 @@ def test_hub_messages_reach_their_topics_subscribers_only(client: TestClient) ->
         client.websocket_connect("/api/v1/stream?topics=identification") as ident,
         client.websocket_connect("/api/v1/stream?topics=synthesis,joints&rate=50") as other,
     ):
-        time.sleep(0.1)  # both registered with the producer
+        deadline = time.monotonic() + 5.0
+        while len(services(client).broadcaster.clients) < 2:  # both registered
+            assert time.monotonic() < deadline
+            time.sleep(0.005)
         seq = hub.publish("identification", {"step": 3, "trace": 0.5, "bad": float("nan")})
         frame = ident.receive_json()
         frames = samples(other, 10)

@@ -12,8 +12,9 @@ from fastapi.exceptions import RequestValidationError
 from pydantic import ValidationError
 
 from controlcore.skills.document import ProgramDocument
-from controlcore.skills.program import PROGRAM_KINDS, MoveToProgram
+from controlcore.skills.program import MoveToProgram
 from server.catalog.programs import PROGRAM
+from server.errors import untagged
 
 YAML_TYPES = ("application/yaml", "application/x-yaml", "text/yaml")
 _PROGRAM_SCHEMA = {"oneOf": [{"$ref": "#/components/schemas/ProgramDocument"},
@@ -28,19 +29,13 @@ PROGRAM_BODY: dict[str, Any] = {
 }
 
 
-def untagged(loc: list[Any]) -> list[Any]:
-    """Drop the program union's tag from a location (``program.program.root`` ->
-    ``program.root``; a leading tag of a whole-body program too)."""
-    for i, part in enumerate(loc):
-        if part in PROGRAM_KINDS and (i == 0 or loc[i - 1] in ("body", "program")):
-            return loc[:i] + loc[i + 1 :]
-    return loc
-
-
-def error_list(exc: ValidationError, prefix: list[Any]) -> list[dict[str, Any]]:
-    """Pydantic errors with ``prefix`` before their locations, JSON-safe."""
+def error_list(
+    exc: ValidationError, prefix: list[Any], union: tuple[Any, ...]
+) -> list[dict[str, Any]]:
+    """Pydantic errors with ``prefix`` before their locations and the program union's tag at
+    ``union`` dropped, JSON-safe."""
     return [
-        {"loc": untagged([*prefix, *e["loc"]]), "msg": e["msg"], "type": e["type"]}
+        {"loc": untagged([*prefix, *e["loc"]], union), "msg": e["msg"], "type": e["type"]}
         for e in exc.errors(include_url=False, include_context=False, include_input=False)
     ]
 
@@ -70,4 +65,4 @@ async def program_body(request: Request) -> MoveToProgram | ProgramDocument:
     try:
         return PROGRAM.validate_python(data)
     except ValidationError as exc:
-        raise RequestValidationError(error_list(exc, ["body"])) from exc
+        raise RequestValidationError(error_list(exc, ["body"], ("body",))) from exc

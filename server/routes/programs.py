@@ -15,6 +15,7 @@ from controlcore.skills.parameters import ParameterSpec
 from controlcore.skills.program import MoveToProgram
 from server.catalog.parameters import blame_parameter, program_parameters
 from server.catalog.programs import ProgramEntry, document_of
+from server.errors import RUN_PROGRAM
 from server.routes.bodies import PROGRAM_BODY, error_list, program_body, read_data
 from server.routes.problems import HANDLED, document_error, field_path, http_error
 from server.routes.runs import resolve
@@ -100,7 +101,7 @@ async def validate_program(request: Request, services: ServicesDep) -> Validatio
     try:
         body = RunCreate.model_validate(data)
     except ValidationError as exc:
-        issues = error_list(exc, ["body"])
+        issues = error_list(exc, ["body"], RUN_PROGRAM)
         return ValidationResult(valid=False, errors=[ValidationIssue(**i) for i in issues])
     try:
         program, _ = resolve(services, body)
