@@ -42,17 +42,12 @@ class DataServices:
         """Open the database (StoreError if it cannot be used) and mark what a previous
         process left open as interrupted."""
         store = Store.open(settings.data_dir)
-        runs = store.runs.interrupt_unfinished(
-            "interrupted: the server stopped while the run was queued or running"
-        )
-        jobs = store.jobs.interrupt_running("interrupted: the server stopped during the run")
+        runs, jobs = interrupt(
+            store, "interrupted: the server stopped while the run was queued or running",
+            "interrupted: the server stopped during the run",
+        )  # fmt: skip
         if runs or jobs:
             log.warning("marked %d runs and %d jobs as interrupted", len(runs), len(jobs))
-        for run_id in runs:  # their quality record: failed, without a recording
-            stored = store.runs.get(run_id)
-            if stored is not None:
-                quality = assess(stored.record, stored.program_name, None)
-                store.quality.put(run_id, quality.model_dump(mode="json"))
         skills = SkillCatalog(SkillLibrary.load(), store.skills)
         programs = ProgramCatalog(load_builtin_programs(), store.programs)
         skills.programs_using = programs.using
@@ -74,11 +69,25 @@ class DataServices:
         self.keeper.start(services)
 
     def stop(self) -> None:
-        """After the control loop has stopped: runs still open are marked interrupted."""
+        """At shutdown: runs and jobs still open are marked interrupted."""
         self.keeper.stop()
         self.jobs.webhooks.stop()
         self.recorder.close()
-        self.store.runs.interrupt_unfinished("interrupted: the server shut down")
-        for job_id in self.store.jobs.interrupt_running("interrupted: the server shut down"):
+        _, jobs = interrupt(self.store, "interrupted: the server shut down",
+                            "interrupted: the server shut down")  # fmt: skip
+        for job_id in jobs:
             log.info("job %s interrupted by the shutdown", job_id)
         self.store.close()
+
+
+def interrupt(store: Store, run_reason: str, job_reason: str) -> tuple[list[str], list[str]]:
+    """Mark the open runs and running jobs as interrupted, each run with its quality record
+    (failed, without a recording); their ids."""
+    runs = store.runs.interrupt_unfinished(run_reason)
+    jobs = store.jobs.interrupt_running(job_reason)
+    for run_id in runs:
+        stored = store.runs.get(run_id)
+        if stored is not None:
+            quality = assess(stored.record, stored.program_name, None)
+            store.quality.put(run_id, quality.model_dump(mode="json"))
+    return runs, jobs

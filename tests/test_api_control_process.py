@@ -1,5 +1,6 @@
-"""The API when the cell's control process dies: health says so, its open run ends as
-interrupted, calls that need the runtime answer 503, and PUT /cell starts a new one."""
+"""The API when the cell's control process dies (health says so, its open run ends as
+interrupted, calls that need the runtime answer 503, PUT /cell starts a new one) and when the
+server shuts down with a run open (it is interrupted, with its quality record)."""
 
 from __future__ import annotations
 
@@ -52,3 +53,14 @@ def _estop(client: TestClient) -> Any:
         assert time.monotonic() < deadline
         time.sleep(0.01)
     return client.post(f"{API}/estop", json={"reason": "test"})
+
+
+def test_a_run_open_at_a_clean_shutdown_has_its_quality_record_after_it(tmp_path: Path) -> None:
+    with admin_client(app_settings(tmp_path)) as client:
+        run_id = client.post(f"{API}/runs", json=SLOW).json()["id"]
+        wait_for(client, f"{API}/runs/{run_id}", ("running",))
+    with admin_client(app_settings(tmp_path)) as client:
+        run = client.get(f"{API}/runs/{run_id}").json()
+        assert run["status"] == "interrupted" and "shut down" in run["reason"]
+        quality = client.get(f"{API}/runs/{run_id}/quality")
+        assert quality.status_code == 200 and quality.json()["outcome"] != "succeeded"
