@@ -9,9 +9,9 @@ shared). Reported: the loop's period error |period - target| (p50, p99, max) ove
 from the wall-clock start each tick stamps into the telemetry, and the loop's overrun count;
 the stream latency from the start of the tick that made a sample (the frame's ``wall``) to
 the frame's receipt by the client, p50 / p95 / max (one machine, one clock), and the part
-after the frame's ``sent_at`` (socket and client) apart. As the baseline, a bare loop with the
-same period and policy that only wakes up runs first in a process of its own, for as long:
-the best this machine's scheduler allows.
+after the frame's ``sent_at`` (socket and client) apart. As the baseline, the same control loop
+(same period and policy) pacing an empty tick runs first in a process of its own, for as
+long: the best this machine's scheduler allows.
 
     python benchmarks/loop_under_load.py [--seconds 20] [--rate 500] [--json PATH]
 """
@@ -103,24 +103,35 @@ async def load(args: argparse.Namespace) -> dict[str, Any]:
 
 
 # --- the machine's floor (a third process) ------------------------------------------------------
+class _Idle:
+    """A runtime whose tick does nothing: what ``ControlLoop`` paces in the bare loop."""
+
+    def __init__(self, period: float) -> None:
+        self.dt = period
+
+    def step(self) -> None:
+        pass
+
+    def report_stall(self, seconds: float) -> None:
+        pass
+
+    def fault(self, reason: str) -> None:
+        pass
+
+
 def bare_loop(period: float, seconds: float, priority: int | None) -> dict[str, Any]:
-    """A paced loop that does nothing but wake up, as the control loop paces itself (same
-    period and policy): what the machine and its scheduler allow at best."""
-    if priority is not None:
-        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
-    starts = np.empty(int(seconds / period))
-    overruns, deadline = 0, time.perf_counter()
-    for i in range(starts.size):
-        wait = deadline - time.perf_counter()
-        if wait > 0.0:
-            time.sleep(wait)
-        elif -wait > period:
-            overruns, deadline = overruns + 1, time.perf_counter()
-        starts[i] = time.perf_counter()
-        deadline += period
-    error_ms = np.abs(np.diff(starts) - period) * 1e3
+    """The control loop (``server/loop.py``, same period and policy) pacing a tick that does
+    nothing: what the machine and its scheduler allow at best."""
+    from server.loop import ControlLoop
+
+    periods: list[float] = []
+    loop = ControlLoop(_Idle(period), on_period=periods.append, priority=priority)  # type: ignore[arg-type]
+    loop.start()
+    time.sleep(seconds)
+    loop.stop()
+    error_ms = np.abs(np.array(periods) - period) * 1e3
     return {"p99_period_error_ms": float(np.percentile(error_ms, 99)),
-            "max_period_error_ms": float(error_ms.max()), "overruns": overruns}  # fmt: skip
+            "max_period_error_ms": float(error_ms.max()), "overruns": loop.overruns}  # fmt: skip
 
 
 # --- the server (this process) ------------------------------------------------------------------
@@ -234,7 +245,7 @@ def serve_and_measure(args: argparse.Namespace) -> dict[str, Any]:
     idle_ms = np.abs(idle_periods - loop.period) * 1e3
     latency, delivery = latencies_ms(result["streams"], tick_wall)
     rest = result["rest"]
-    rest_ms = np.array(rest["latency_ms"]) if rest["latency_ms"] else np.zeros(1)
+    rest_ms = np.array(rest["latency_ms"]) if rest["latency_ms"] else np.full(1, np.nan)
     return {
         "rate_hz": args.rate,
         "robot": args.robot,

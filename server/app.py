@@ -77,14 +77,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         data = DataServices.open(settings)
         runtime = data.cell.build_runtime()  # in its control process, its loop running
         metrics = Metrics()
-        loop = runtime.loop
         viewer = (
             SceneViewer(runtime, settings.host, settings.viser_port) if settings.viewer else None
         )
         hub = Hub()
-        broadcaster = Broadcaster(
-            runtime, hub, EventWatcher(runtime, loop, hub), settings.stream_backlog
-        )
+        broadcaster = Broadcaster(runtime, hub, EventWatcher(runtime, hub), settings.stream_backlog)
         controllers = DatabaseControllerStore(
             data.store.controllers, lambda: app.state.services.runtime.profile.name, "position"
         )
@@ -99,7 +96,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         sweeps = SweepService(JsonDirectoryStore(settings.data_dir / "sweeps"), workers=1,
                               publish=sweep_progress)  # fmt: skip
         services = Services(
-            settings=settings, runtime=runtime, loop=loop, viewer=viewer, hub=hub,
+            settings=settings, runtime=runtime, viewer=viewer, hub=hub,
             broadcaster=broadcaster, tuning=tuning, sweeps=sweeps, data=data,
         )  # fmt: skip
         metrics.watch(services)

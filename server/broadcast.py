@@ -25,7 +25,7 @@ from server.cell_process import ControlProcessError
 from server.events import EventWatcher
 from server.frames import SAMPLE_TOPICS, SampleParts, message_frame
 from server.hub import Hub, Message
-from server.remote import RemoteLoop, RemoteRuntime
+from server.remote import RemoteRuntime
 
 log = logging.getLogger(__name__)
 
@@ -108,10 +108,10 @@ class Broadcaster:
         self._changed.set()
         return client
 
-    def follow(self, runtime: RemoteRuntime, loop: RemoteLoop) -> None:
+    def follow(self, runtime: RemoteRuntime) -> None:
         """Stream from a new runtime and loop (the cell was rebuilt)."""
         self.runtime = runtime
-        self.watcher.follow(runtime, loop)
+        self.watcher.follow(runtime)
 
     def unregister(self, client: Client) -> None:
         if client in self.clients:

@@ -106,7 +106,7 @@ class CellControl:
         if settings.control_rate_hz is not None:
             profile = profile.model_copy(update={"control_rate_hz": settings.control_rate_hz})
         return RemoteRuntime(
-            CellArgs(profile, config.environment, self.skills.library, safety=None,
+            CellArgs(profile, config.environment, self.skills.library,
                      realtime_factor=settings.realtime_factor, priority=settings.loop_priority,
                      log_format=settings.log_format)
         )  # fmt: skip

@@ -29,7 +29,6 @@ from typing import Any, Literal
 
 from controlcore.errors import TaskbenchError
 from controlcore.robots.profile import RobotProfile
-from controlcore.runtime.safety import SafetyConfig
 from controlcore.runtime.telemetry import TelemetryRing
 from controlcore.sim.scene import CellSpec
 from controlcore.skills.prototypes import SkillLibrary
@@ -56,7 +55,6 @@ class CellArgs:
     profile: RobotProfile
     cell: CellSpec
     library: SkillLibrary
-    safety: SafetyConfig | None
     realtime_factor: float
     priority: int | None
     log_format: Literal["text", "json"] = "text"

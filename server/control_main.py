@@ -41,7 +41,7 @@ def serve(
     configure_logging(args.log_format)
     try:
         runtime = Runtime(
-            args.profile, args.cell, args.telemetry_capacity, args.library, args.safety,
+            args.profile, args.cell, args.telemetry_capacity, args.library,
             telemetry_buffer=memoryview(telemetry),
         )  # fmt: skip
     except Exception as exc:
@@ -73,7 +73,6 @@ class _TickHook:
         self.loop = loop
         self.runtime = runtime
         self.parent = parent
-        self._ticks = 0
 
     def __call__(self, period: float) -> None:
         loop, runtime = self.loop, self.runtime
@@ -82,8 +81,7 @@ class _TickHook:
         if reason is not None:
             runtime.estop(reason)
             self.shared.estop_taken()
-        self._ticks += 1
-        if self._ticks % PARENT_CHECK_TICKS == 0 and not _exists(self.parent):
+        if loop.ticks % PARENT_CHECK_TICKS == 0 and not _exists(self.parent):
             log.error("the web process %d is gone; the control process ends", self.parent)
             os._exit(1)  # also when the call-answering thread is stuck
 
@@ -139,13 +137,13 @@ class _Calls:
 
     RUNTIME = frozenset({
         "submit", "check_only", "stop", "run", "run_changes", "signal", "reset_estop",
-        "safety_events", "watch", "active_view", "active_events", "active_target",
-        "active_bands", "active_run_id", "estop_engaged", "command_queue_depth",
+        "watch", "active_view", "active_events", "active_target", "active_run_id",
+        "estop_engaged", "command_queue_depth",
         "safety_state", "set_library",
     })  # fmt: skip
     BOARD = frozenset({
-        "publish_model_error", "model_error", "model_errors", "threshold", "lower_threshold",
-        "publish_controller", "controller", "controllers", "take_requests", "request",
+        "publish_model_error", "model_error", "threshold", "lower_threshold",
+        "publish_controller", "controller", "take_requests", "request",
     })  # fmt: skip
 
     def __init__(self, runtime: Runtime) -> None:

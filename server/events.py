@@ -13,18 +13,15 @@ from typing import Any
 
 from controlcore.runtime.run import RunRecord, RunStatus
 from server.hub import Hub
-from server.remote import RemoteLoop, RemoteRuntime
+from server.remote import RemoteRuntime
 
 
 class EventWatcher:
     """Payloads (``kind`` first): ``status`` {run, status, reason}, ``event`` {run, t, path,
     event}, ``force`` {run, ...the safeguard activation}, ``fault`` {reason, errors}."""
 
-    def __init__(
-        self, runtime: RemoteRuntime, loop: RemoteLoop, hub: Hub, scan_period: float = 0.25
-    ) -> None:
+    def __init__(self, runtime: RemoteRuntime, hub: Hub, scan_period: float = 0.25) -> None:
         self.runtime = runtime
-        self.loop = loop
         self.hub = hub
         self.scan_period = scan_period
         self._status: dict[str, RunStatus] = {}
@@ -32,12 +29,12 @@ class EventWatcher:
         self._emitted: dict[str, tuple[int, int]] = {}  # run id -> (events, force events) sent
         self._active: str | None = None
         self._last_scan = -float("inf")
-        self._errors = loop.errors
+        self._errors = runtime.loop.errors
 
-    def follow(self, runtime: RemoteRuntime, loop: RemoteLoop) -> None:
-        """Watch a new runtime and loop (the cell was rebuilt); runs so far are not news."""
-        self.runtime, self.loop = runtime, loop
-        self._errors = loop.errors
+    def follow(self, runtime: RemoteRuntime) -> None:
+        """Watch a new runtime (the cell was rebuilt); runs so far are not news."""
+        self.runtime = runtime
+        self._errors = runtime.loop.errors
         self.reset()
 
     def reset(self) -> None:
@@ -66,7 +63,7 @@ class EventWatcher:
             self._active = active_id
             self._last_scan = now
             self._scan()
-        errors = self.loop.errors
+        errors = self.runtime.loop.errors
         if errors > self._errors:
             self._errors = errors
             self._publish("fault", reason="a control tick failed (see the server log)",

@@ -119,10 +119,8 @@ class JobDispatcher:
     def dispatch(self, services: Services) -> None:
         """Start the oldest queued job if the cell has no open run (records thread)."""
         with self.cell.lock:
-            if self.cell.busy(services) is not None:
-                return
-            job = self.jobs.next_queued()
-            if job is None:
+            job = self.jobs.next_queued()  # first: asking the cell is a call to its process
+            if job is None or self.cell.busy(services) is not None:
                 return
             try:
                 program = self.programs.instantiate(

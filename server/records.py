@@ -1,6 +1,7 @@
 """The records thread: reads telemetry into recordings, writes run status changes, assesses
 finished runs and starts queued jobs, every ``period`` of wall clock. It never blocks the
-control loop: it only reads the runtime's copies and the telemetry ring."""
+control loop: it reads the shared telemetry ring and makes short calls to the control
+process."""
 
 from __future__ import annotations
 

@@ -4,9 +4,7 @@ pipe, with the same names and meanings as the runtime's own methods."""
 
 from __future__ import annotations
 
-import dataclasses
 import functools
-import math
 import threading
 from typing import Any
 
@@ -16,7 +14,6 @@ import pinocchio as pin
 from controlcore.robots.description import RobotDescription, load_description
 from controlcore.runtime.readers import ActiveView
 from controlcore.runtime.run import RunRecord
-from controlcore.runtime.safety import SafetyEvent
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.skills.board import ControllerRequest
 from controlcore.skills.document import ProgramDocument
@@ -79,14 +76,14 @@ class RemoteRuntime:
         return record
 
     def runs(self) -> list[RunRecord]:
-        """Copies of all records, oldest first; only those changed since the last call cross
-        the pipe."""
+        """All records, oldest first (this process's own copies: read, do not change them);
+        only those changed since the last call cross the pipe."""
         with self._runs_lock:
             version, changed, ids = self.process.call("run_changes", self._runs_version)
             self._runs_version = version
             self._runs.update((r.id, r) for r in changed)
             self._runs = {run_id: self._runs[run_id] for run_id in ids}
-            return [dataclasses.replace(r) for r in self._runs.values()]
+            return list(self._runs.values())
 
     def signal(self, event: str) -> None:
         self.process.call("signal", event)
@@ -108,11 +105,6 @@ class RemoteRuntime:
         state: SafetyState = self.process.call("safety_state")
         return state
 
-    def safety_events(self, since: float = -math.inf) -> list[SafetyEvent]:
-        events: list[SafetyEvent] = self.process.call("safety_events", since)
-        return events
-
-    # --- the active run --------------------------------------------------------------------
     def watch(self, selector: str | None) -> None:
         self.process.call("watch", selector)
 
@@ -124,10 +116,6 @@ class RemoteRuntime:
         events: tuple[str, list[dict[str, Any]], list[dict[str, Any]]] | None
         events = self.process.call("active_events")
         return events
-
-    def active_bands(self) -> list[tuple[str, dict[str, float | int]]]:
-        bands: list[tuple[str, dict[str, float | int]]] = self.process.call("active_bands")
-        return bands
 
     def active_target(self) -> pin.SE3 | None:
         target: pin.SE3 | None = self.process.call("active_target")
@@ -160,10 +148,6 @@ class RemoteBoard:
     def model_error(self, model: str) -> float:
         return float(self._process.call("board.model_error", model))
 
-    def model_errors(self) -> dict[str, float]:
-        errors: dict[str, float] = self._process.call("board.model_errors")
-        return errors
-
     def threshold(self, model: str, initial: float) -> float:
         return float(self._process.call("board.threshold", model, initial))
 
@@ -177,10 +161,6 @@ class RemoteBoard:
     def controller(self, name: str) -> dict[str, Any] | None:
         parameters: dict[str, Any] | None = self._process.call("board.controller", name)
         return parameters
-
-    def controllers(self) -> list[str]:
-        names: list[str] = self._process.call("board.controllers")
-        return names
 
     def request(self, request: ControllerRequest) -> None:
         self._process.call("board.request", request)

@@ -23,7 +23,6 @@ if TYPE_CHECKING:
 class Services:
     settings: Settings
     runtime: RemoteRuntime  # the cell's runtime, in its control process
-    loop: RemoteLoop  # that process's paced loop
     viewer: SceneViewer | None
     hub: Hub  # publish(topic, payload) from any thread reaches the stream's subscribers
     broadcaster: Broadcaster
@@ -32,13 +31,17 @@ class Services:
     data: DataServices  # persistence, programs, recordings, jobs (``PUT /cell`` swaps the
     # runtime, loop and viewer above, so read them from here each time, not once)
 
+    @property
+    def loop(self) -> RemoteLoop:
+        """The paced loop of the runtime's control process."""
+        return self.runtime.loop
+
     def swap_runtime(self, runtime: RemoteRuntime) -> None:
         """A new cell (its control process already running): the old process ends and the
         stream follows (the caller holds the cell's lock; the 3D view is rebuilt by the
         caller)."""
-        old = self.runtime
-        self.runtime, self.loop = runtime, runtime.loop
-        self.broadcaster.follow(runtime, runtime.loop)
+        old, self.runtime = self.runtime, runtime
+        self.broadcaster.follow(runtime)
         old.close()
 
 

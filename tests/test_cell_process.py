@@ -28,7 +28,7 @@ FAST = 10.0  # simulated seconds per wall-clock second
 
 
 def cell_args(realtime_factor: float = FAST) -> CellArgs:
-    return CellArgs(load_profile("ur5"), CellSpec(), SkillLibrary.load(), safety=None,
+    return CellArgs(load_profile("ur5"), CellSpec(), SkillLibrary.load(),
                     realtime_factor=realtime_factor, priority=None)  # fmt: skip
 
 
@@ -119,9 +119,7 @@ def test_the_board_is_the_control_process_board(remote: RemoteRuntime) -> None:
     assert board.threshold("z", 0.004) == 0.004
     assert board.lower_threshold("z") == pytest.approx(0.003)
     board.publish_controller("z_position", {"kind": "test"})
-    assert (
-        board.controller("z_position") == {"kind": "test"} and "z_position" in board.controllers()
-    )
+    assert board.controller("z_position") == {"kind": "test"}
     request = ControllerRequest("p", "z", "c", 0.2, (0.1, 0.1, 1.0, 10.0), 150.0, 300.0)
     board.request(request)
     assert board.take_requests() == [request] and board.take_requests() == []
@@ -148,7 +146,7 @@ def test_a_runtime_that_cannot_be_built_raises_its_error_here() -> None:
     args = cell_args()
     broken = args.profile.model_copy(update={"urdf": "no/such/robot.urdf"})
     with pytest.raises(Exception, match=r"no/such/robot\.urdf"):
-        RemoteRuntime(CellArgs(broken, args.cell, args.library, None, FAST, None))
+        RemoteRuntime(CellArgs(broken, args.cell, args.library, FAST, None))
 
 
 def test_calls_after_close_are_a_clear_error() -> None:
@@ -216,5 +214,5 @@ def test_an_answer_that_comes_too_late_is_not_taken_for_the_next_one(
 ) -> None:
     remote.board.publish_model_error("late", 0.5)
     with remote.process._lock:  # a call whose caller gave up: its answer is still to come
-        remote.process._conn.send((10**9, "board.model_errors", ()))
-    assert remote.board.model_error("late") == 0.5  # its own answer, not the dict
+        remote.process._conn.send((10**9, "board.controller", ("none",)))
+    assert remote.board.model_error("late") == 0.5  # its own answer, not None

@@ -1,7 +1,7 @@
 """The recorder: copies the telemetry ring into per-run recording files, off the control thread.
 
 It runs on the records thread (``server.records``), reading the rows written since its last
-read (``TelemetryRing.since``, which holds the ring's lock only to copy). While a run is
+read (``TelemetryRing.since``, a copy that never stalls the writer). While a run is
 captured its rows go to ``recordings/<run_id>.part`` as they arrive, so memory stays bounded
 however long the run; when the run ends the part file becomes the run's ``.npz`` recording.
 If the ring wraps before the recorder reads it (a stalled records thread), the missed ticks
@@ -72,8 +72,9 @@ class Recorder:
         capture = self._capture
         if capture is not None:
             rows.tofile(capture.file)
-            if runtime.active_run_id == capture.run_id:
-                for path, band in runtime.active_bands():
+            view = runtime.active_view()  # the bands of one run, read together
+            if view is not None and view.run_id == capture.run_id:
+                for path, band in view.bands:
                     capture.bands.append((self._last_t, path, float(band["error"]),
                                           float(band["lower"]), float(band["upper"])))  # fmt: skip
         self._recent.append(rows)
