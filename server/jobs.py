@@ -113,8 +113,7 @@ class JobDispatcher:
     def position(self, job: Job) -> int | None:
         if job.status is not JobStatus.QUEUED:
             return None
-        queued = [j.id for j in self.jobs.in_order(JobStatus.QUEUED, limit=100000)]
-        return queued.index(job.id) if job.id in queued else None  # it may have started now
+        return self.jobs.queued_before(job)
 
     def dispatch(self, services: Services) -> None:
         """Start the oldest queued job if the cell has no open run (records thread)."""

@@ -66,6 +66,12 @@ def test_jobs_run_first_in_first_out_and_a_queued_one_can_be_cancelled(
            for i in range(3)]  # fmt: skip
     listed = {j["id"]: j for j in client.get(f"{API}/jobs", params={"status": "queued"}).json()}
     assert ids[2] in listed
+    ahead = client.get(f"{API}/jobs/{ids[1]}").json()
+    third = client.get(f"{API}/jobs/{ids[2]}").json()
+    if ahead["status"] == "queued":  # the second was next; it may have started since
+        assert ahead["position"] == 0 and third["position"] in (0, 1)
+    else:  # the second has started: only the third is left
+        assert ahead["position"] is None and third["position"] == 0
     cancelled = client.post(f"{API}/jobs/{ids[2]}/cancel")
     assert cancelled.status_code == 200 and cancelled.json()["status"] == "cancelled"
     first, second = (wait_for(client, f"{API}/jobs/{i}", JOB_DONE) for i in ids[:2])

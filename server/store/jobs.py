@@ -125,6 +125,13 @@ class JobStore:
         row = self.db.one("SELECT * FROM jobs WHERE run_id = ?", (run_id,))
         return _row(row) if row is not None else None
 
+    def queued_before(self, job: Job) -> int:
+        """How many queued jobs come before ``job``."""
+        row = self.db.one(
+            "SELECT COUNT(*) AS n FROM jobs WHERE status = 'queued' AND seq < ?", (job.seq,)
+        )
+        return int(row["n"]) if row is not None else 0
+
     def next_queued(self) -> Job | None:
         row = self.db.one("SELECT * FROM jobs WHERE status = 'queued' ORDER BY seq LIMIT 1")
         return _row(row) if row is not None else None
