@@ -28,14 +28,13 @@ LOGIN_URL = re.compile(r"https?://\S+[?&]token=\S+")
 
 @dataclass
 class Workbench:
-    """A running server: its address, the login address it printed (if it has auth), its
-    OpenAPI paths and its output so far."""
+    """A running server: its address, the login address it printed (if it has auth) and its
+    output so far."""
 
     url: str
     viewer_port: int
     process: subprocess.Popen[str]
     output: list[str] = field(default_factory=list)
-    paths: set[str] = field(default_factory=set)
 
     @property
     def login_url(self) -> str | None:
@@ -45,15 +44,16 @@ class Workbench:
                 return match.group(0)
         return None
 
-    def has(self, path: str) -> bool:
-        return f"/api/v1{path}" in self.paths
-
     def page_url(self) -> str:
         """Where a new user starts: the login address when the server prints one."""
         return self.login_url or f"{self.url}/"
 
-    def api(self, path: str) -> object:
-        request = urllib.request.Request(f"{self.url}/api/v1{path}")
+    def api(self, path: str, body: object = None) -> object:
+        """GET ``path`` of the REST API, or POST ``body`` as JSON to it."""
+        data = None if body is None else json.dumps(body).encode()
+        request = urllib.request.Request(f"{self.url}/api/v1{path}", data=data)
+        if data is not None:
+            request.add_header("Content-Type", "application/json")
         token = self.token()
         if token:
             request.add_header("Authorization", f"Bearer {token}")
@@ -97,8 +97,6 @@ def serve(data_dir: Path, realtime_factor: float = 6.0) -> Iterator[Workbench]:
             if process.poll() is not None or time.monotonic() > deadline:
                 raise AssertionError("taskbench serve did not start:\n" + "".join(bench.output))
             time.sleep(0.2)
-        with urllib.request.urlopen(f"{bench.url}/openapi.json", timeout=5) as response:
-            bench.paths = set(json.loads(response.read())["paths"])
         yield bench
     finally:
         process.terminate()

@@ -1,7 +1,8 @@
 """The workbench page in headless Chromium against a real server: a new user builds "move into
 contact, then push 20 N" from the palette, saves it, runs it on the UR5 and watches the band;
 a bad value is shown at its field; the runs page; the layout at two screen sizes; a controller
-synthesized and applied; an identification while the excitation runs; a one-cell sweep.
+synthesized and applied; an identification while the excitation runs; a one-cell sweep and the
+list of the server's sweeps; a run ended by the e-stop.
 
 The journey's steps share one page and run in file order; each step writes a screenshot to
 tests/artifacts/browser/.
@@ -72,15 +73,13 @@ def points(page: Page, canvas: str) -> int:
 
 
 def test_the_token_leaves_the_address_bar(page: Page, bench: Workbench) -> None:
-    if bench.login_url is None:
-        pytest.skip("this server has no authentication (it printed no login address)")
+    assert bench.login_url, "taskbench serve printed no login address"
     assert "token=" not in page.url
     assert page.evaluate("sessionStorage.getItem('taskbench.token')") == bench.token()
 
 
 def test_without_a_token_the_login_form_asks_for_one(browser: Browser, bench: Workbench) -> None:
-    if bench.login_url is None:
-        pytest.skip("this server has no authentication (it printed no login address)")
+    assert bench.login_url, "taskbench serve printed no login address"
     page = browser.new_page(viewport={"width": 1280, "height": 800})
     page.goto(f"{bench.url}/")
     expect(page.locator("#login")).to_be_visible()
@@ -126,9 +125,24 @@ def test_a_new_user_builds_move_into_contact_then_push(page: Page) -> None:
     shot(page, "02-built")
 
 
+def test_a_model_error_monitor_shows_its_fields(page: Page) -> None:
+    page.locator(".tree-row[data-skill=concurrency]").click()
+    monitors = page.locator("fieldset.monitors .monitor")
+    expect(monitors).to_have_count(1)
+    page.click("fieldset.monitors > button.small")
+    expect(monitors).to_have_count(2)
+    monitors.nth(1).locator("select[aria-label='monitor kind']").select_option("model_error_below")
+    added = page.locator("fieldset.monitors .monitor").nth(1)
+    fields = added.locator("[data-field]").evaluate_all("rows => rows.map(r => r.dataset.field)")
+    assert fields == ["monitors.1.model", "monitors.1.threshold"]
+    added.locator("[data-field='monitors.1.model'] input").fill("z")
+    added.locator("[data-field='monitors.1.threshold'] input").fill("0.001")
+    added.get_by_role("button", name="Remove monitor").click()
+    expect(monitors).to_have_count(1)
+    expect(page.locator("[data-field='monitors.0.seconds'] input")).to_have_value("5")
+
+
 def test_the_program_is_saved_under_its_name(page: Page, bench: Workbench) -> None:
-    if not bench.has("/programs"):
-        pytest.skip("this server has no /api/v1/programs (stored programs)")
     page.click("#program-save")
     page.wait_for_selector("body[data-saved='press 20 N']")
     stored = bench.api("/programs")
@@ -183,14 +197,11 @@ def test_the_runs_page_lists_the_run_with_its_record(page: Page, bench: Workbenc
     assert isinstance(run, dict)
     activations = len(run["force_events"])
     expect(page.locator("#plot-run-safeguards")).to_have_attribute("data-points", str(activations))
-    if bench.has("/runs/{run_id}/recording.csv"):
-        with page.expect_download() as download:
-            page.click("[data-download=csv]")
-        header = Path(download.value.path()).read_text().splitlines()[0].split(",")
-        assert "t" in header and "wrench_fz" in header
-        expect(page.locator("#plot-run-recording")).not_to_have_attribute("data-points", "0")
-    else:
-        expect(detail).to_contain_text("not available on this server")
+    with page.expect_download() as download:
+        page.click("[data-download=csv]")
+    header = Path(download.value.path()).read_text().splitlines()[0].split(",")
+    assert "t" in header and "wrench_fz" in header
+    expect(page.locator("#plot-run-recording")).not_to_have_attribute("data-points", "0")
     shot(page, "07-runs")
     page.click("#tab-workbench")
 
@@ -221,9 +232,7 @@ def test_the_panes_do_not_overlap(
 ) -> None:
     width, height = size
     page = browser.new_page(viewport={"width": width, "height": height})
-    page.goto(
-        bench.page_url() if bench.login_url is None else f"{bench.url}/?token={bench.token()}"
-    )
+    page.goto(bench.page_url())
     page.wait_for_selector("body[data-ready=true]")
     boxes = page.eval_on_selector_all(
         "#view-workbench > .pane, header.topbar",
@@ -331,3 +340,46 @@ def test_a_sweep_runs_and_its_report_shows_the_cell(page: Page) -> None:
     page.select_option("#sweep-metric", "peak_force")
     expect(page.locator("#sweep-tables")).to_contain_text("peak_force [N]")
     page.click("#tab-workbench")
+
+
+def test_a_sweep_started_over_rest_is_listed_on_the_sweeps_tab(
+    browser: Browser, bench: Workbench
+) -> None:
+    started = bench.api("/sweeps", {**ONE_CELL_SWEEP, "name": "started over rest"})
+    assert isinstance(started, dict)
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(bench.page_url())
+    page.wait_for_selector("body[data-ready=true]")
+    page.click("#tab-sweeps")
+    entry = page.locator(f"#sweep-list li[data-sweep='{started['id']}']")
+    expect(entry).to_contain_text("started over rest")
+    listed = bench.api("/sweeps")
+    assert isinstance(listed, list)
+    expect(page.locator("#sweep-list li[data-sweep]")).to_have_count(len(listed))
+    shot(page, "14-sweep-list")
+    page.close()
+
+
+def test_a_run_ended_by_the_estop_faults_and_enables_run_again(
+    page: Page, bench: Workbench
+) -> None:
+    page.set_input_files("#program-import", str(ROOT / "skill_library/programs/excite_z.yaml"))
+    expect(page.locator("#program-name")).to_have_value("excite z")
+    page.click("#run-start")
+    status = page.locator("#run-status")
+    expect(status).to_have_attribute("data-status", "running")
+    expect(page.locator("#run-stop")).to_be_enabled()
+    expect(page.locator("#run-start")).to_be_disabled()
+    page.click("#estop")
+    expect(status).to_have_attribute("data-status", "faulted")
+    expect(page.locator("#run-stop")).to_be_disabled()
+    expect(page.locator("#run-start")).to_be_enabled()
+    ended = page.locator("#event-log li[data-kind=fault]", has_text="run faulted")
+    expect(ended).to_have_count(1)
+    run = bench.api(f"/runs/{status.get_attribute('data-run')}")
+    assert isinstance(run, dict) and run["status"] == "faulted"
+    shot(page, "15-estop")
+    page.click("#estop-reset")
+    expect(page.locator("#message")).to_contain_text("E-stop released")
+    safety = bench.api("/safety")
+    assert isinstance(safety, dict) and safety["estop_engaged"] is False

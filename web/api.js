@@ -73,32 +73,12 @@ async function request(method, path, body) {
 const get = (path) => request("GET", path);
 const post = (path, body) => request("POST", path, body ?? {});
 const put = (path, body) => request("PUT", path, body);
-const del = (path) => request("DELETE", path);
 const q = encodeURIComponent;
 
-// Which optional parts of the API this server offers, from its OpenAPI document: the page
-// shows "not available" for the rest instead of failing.
-export async function loadFeatures() {
-  const response = await fetch("/openapi.json");
-  const doc = response.ok ? await response.json() : {};
-  const paths = doc.paths || {};
-  const has = (path, method = "get") => Boolean(paths[BASE + path] && paths[BASE + path][method]);
-  return {
-    programs: has("/programs"),
-    validate: has("/programs/validate", "post"),
-    prototypes: has("/skills", "post"),
-    cell: has("/cell"),
-    estop: has("/estop", "post"),
-    quality: has("/runs/{run_id}/quality"),
-    recording: has("/runs/{run_id}/recording.csv"),
-    identifications: has("/identifications"),
-    syntheses: has("/syntheses"),
-    sweeps: has("/sweeps", "post"),
-  };
-}
+// The statuses a run ends in (RunStatus of controlcore/runtime/run.py that are final).
+export const RUN_FINAL = ["succeeded", "failed", "stopped", "faulted", "interrupted"];
 
 export const system = {
-  health: () => get("/health"),
   status: () => get("/status"),
   estop: () => post("/estop"),
   estopReset: () => post("/estop/reset"),
@@ -106,19 +86,13 @@ export const system = {
 
 export const skills = {
   list: () => get("/skills"),
-  get: (name) => get(`/skills/${q(name)}`),
-  programSchema: () => get("/schema/program"),
   createPrototype: (prototype) => post("/skills", prototype),
-  updatePrototype: (name, prototype) => put(`/skills/${q(name)}`, prototype),
-  deletePrototype: (name) => del(`/skills/${q(name)}`),
 };
 
 export const programs = {
   list: () => get("/programs"),
   get: (name) => get(`/programs/${q(name)}`),
   save: (name, document) => put(`/programs/${q(name)}`, document),
-  create: (document) => post("/programs", document),
-  remove: (name) => del(`/programs/${q(name)}`),
   validate: (runRequest) => post("/programs/validate", runRequest), // {valid, errors}
 };
 
@@ -156,7 +130,6 @@ export const identifications = {
 };
 
 export const syntheses = {
-  list: () => get("/syntheses"),
   get: (id) => get(`/syntheses/${q(id)}`), // with `result` once succeeded
   start: (body) => post("/syntheses", body), // {identification | model, u_max, x0_box, rho, theta_max}
   cancel: (id) => post(`/syntheses/${q(id)}/cancel`),
@@ -164,6 +137,7 @@ export const syntheses = {
 };
 
 export const sweeps = {
+  list: () => get("/sweeps"), // progress of every sweep of the server, oldest first
   start: (spec) => post("/sweeps", spec), // a sweep document (kind: sweep)
   get: (id) => get(`/sweeps/${q(id)}`),
   cancel: (id) => post(`/sweeps/${q(id)}/cancel`),

@@ -1,7 +1,7 @@
 // The workbench page: builds the views and wires them to the server's public REST and
 // WebSocket API (all calls are in api.js).
 
-import { ApiError, auth, loadFeatures, openStream, skills, system } from "./api.js";
+import { ApiError, auth, openStream, skills, system } from "./api.js";
 import { $, fmt } from "./dom.js";
 import { Editor } from "./editor.js";
 import { PropertiesForm } from "./forms.js";
@@ -76,7 +76,6 @@ function tabs(selector, attribute, onShow = () => {}) {
 async function main() {
   auth.adoptUrlToken();
   const status = await authorizedStatus();
-  const features = await loadFeatures();
   $("robot").textContent = `${status.robot_name} · ${status.control_rate_hz} Hz`;
   $("logout").hidden = !auth.token();
   $("logout").addEventListener("click", () => {
@@ -104,14 +103,14 @@ async function main() {
     return id ? forceTarget(editor.node(id).node, library) : null;
   });
   const runPanel = new RunPanel({
-    editor, library, tree, features, onMessage: message,
+    editor, library, tree, onMessage: message,
     onRunStarted: () => live.clear(),
   });
-  const storage = new Storage({ editor, library, features, runPanel, message, reloadLibrary });
-  const synthesis = new SynthesisPanel(features, message);
-  const identification = new IdentificationPanel(features, message, (ident) => synthesis.setIdentification(ident));
-  const sweepsView = new SweepsView(features, message);
-  const runsPage = new RunsPage(features, message);
+  const storage = new Storage({ editor, library, runPanel, message, reloadLibrary });
+  const synthesis = new SynthesisPanel(message);
+  const identification = new IdentificationPanel(message, (ident) => synthesis.setIdentification(ident));
+  const sweepsView = new SweepsView(message);
+  const runsPage = new RunsPage(message);
 
   const name = $("program-name");
   const timeout = $("program-timeout");
@@ -139,14 +138,15 @@ async function main() {
     $("view-runs").hidden = view !== "runs";
     $("view-sweeps").hidden = view !== "sweeps";
     if (view === "runs") runsPage.load();
+    if (view === "sweeps") sweepsView.load();
   });
   tabs(".subtabs [role=tab]", "panel", (panel) => {
     for (const p of document.querySelectorAll(".monitor .panel")) p.hidden = p.dataset.panel !== panel;
   });
 
-  await runPanel.loadCell(status);
+  await runPanel.loadCell();
   await storage.refreshList();
-  if (features.identifications) await identification.load();
+  await identification.load();
   let opened = false;
   openStream({
     rate: 30,

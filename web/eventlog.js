@@ -1,6 +1,7 @@
 // The event log of a run: program events (a skill completed, a monitor fired, a state
 // changed), PPC safeguard activations with their values, faults and the run's end.
 
+import { RUN_FINAL } from "./api.js";
 import { el, fmt } from "./dom.js";
 
 const MAX_ROWS = 500;
@@ -61,8 +62,8 @@ export class EventLog {
   fromRecord(run) {
     (run.events || []).forEach((e) => this.programEvent(e));
     (run.force_events || []).forEach((f) => this.forceEvent(f));
-    if (["succeeded", "failed", "stopped"].includes(run.status)) {
-      const kind = run.status === "failed" ? "fault" : "run";
+    if (RUN_FINAL.includes(run.status)) {
+      const kind = run.status === "failed" || run.status === "faulted" ? "fault" : "run";
       this.add(`end:${run.id}`, run.duration ?? null, kind, `run ${run.status}${run.reason ? `: ${run.reason}` : ""}`);
     }
   }
@@ -75,6 +76,6 @@ export class EventLog {
     if (d.kind === "event") this.programEvent(d);
     else if (d.kind === "force") this.forceEvent(d);
     else if (d.kind === "fault") this.add(`x:${frame.seq}`, frame.t ?? null, "fault", `fault: ${d.reason || ""}`);
-    else if (d.kind === "status" && !["succeeded", "failed", "stopped"].includes(d.status)) this.add(`s:${d.run}:${d.status}`, frame.t ?? null, "run", `run ${d.status}`);
+    else if (d.kind === "status" && !RUN_FINAL.includes(d.status)) this.add(`s:${d.run}:${d.status}`, frame.t ?? null, "run", `run ${d.status}`);
   }
 }

@@ -10,7 +10,8 @@ const AXES = ["x", "-x", "y", "-y", "z", "-z"];
 const ROTATION_AXES = ["rx", "-rx", "ry", "-ry", "rz", "-rz"];
 const FRAMES = ["world", "plate", "din_rail", "door_lock", "entry"];
 
-// The fields each monitor kind reads (the server's plan.py checks the same list).
+// The fields each monitor kind reads (the server's _monitor_fields in controlcore/skills/plan.py
+// checks the same list).
 export const MONITOR_FIELDS = {
   force_threshold: { axis: { type: "axis" }, threshold: { type: "number", unit: "N" }, frame: { type: "frame" } },
   torque_threshold: { axis: { type: "rotation_axis" }, threshold: { type: "number", unit: "N m" }, frame: { type: "frame" } },
@@ -18,6 +19,7 @@ export const MONITOR_FIELDS = {
   orientation_reached: { rpy: { type: "rpy", unit: "rad" }, threshold: { type: "number", unit: "rad" }, frame: { type: "frame" } },
   duration: { seconds: { type: "number", unit: "s" } },
   control_error: { constraint: { type: "text" }, threshold: { type: "number" } },
+  model_error_below: { model: { type: "text" }, threshold: { type: "number" } }, // m/s or rad/s, as the model
   external: {},
   fault: { threshold: { type: "number", unit: "N" } },
 };

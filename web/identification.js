@@ -10,7 +10,7 @@ import { errorText } from "./runpanel.js";
 const TRAIL = 200; // pole sets kept for the trajectory
 
 export class IdentificationPanel {
-  constructor(features, message, onChange) {
+  constructor(message, onChange) {
     this.message = message;
     this.onChange = onChange; // called with the identification dict on every update
     this.current = null; // the identification followed: {id, state, ...}
@@ -29,8 +29,6 @@ export class IdentificationPanel {
     this.error.idle = this.norm.idle = "start an identification, then run the watched skill";
     $("ident-start").addEventListener("click", () => this.start());
     $("ident-stop").addEventListener("click", () => this.stop());
-    this.enabled = features.identifications;
-    if (!this.enabled) $("ident-start").title = "This server has no /api/v1/identifications";
     this.render();
   }
 
@@ -119,7 +117,7 @@ export class IdentificationPanel {
     const d = this.current;
     const running = Boolean(d && d.state === "running");
     $("ident-stop").disabled = !running;
-    $("ident-start").disabled = running || !this.enabled;
+    $("ident-start").disabled = running;
     const panel = $("ident-facts");
     panel.dataset.state = d ? d.state : "none";
     if (!d) {

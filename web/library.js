@@ -69,6 +69,6 @@ export class Library {
 // Parameter specs of a skill in form order: required, basic, expert; then by name.
 export function orderedParameters(skill) {
   return Object.entries(skill.parameters || {}).sort(
-    ([a, sa], [b, sb]) => VISIBILITY_ORDER[sa.visibility || "basic"] - VISIBILITY_ORDER[sb.visibility || "basic"] || 0,
+    ([a, sa], [b, sb]) => VISIBILITY_ORDER[sa.visibility || "basic"] - VISIBILITY_ORDER[sb.visibility || "basic"] || a.localeCompare(b),
   );
 }

@@ -1,21 +1,19 @@
 // The run panel: the cell (robot profile, environment), run / stop / e-stop, the run's status,
 // its event log and which skill of the tree is active while it runs.
 
-import { ApiError, cell, programs, runs, system } from "./api.js";
+import { ApiError, cell, programs, RUN_FINAL, runs, system } from "./api.js";
 import { $, el } from "./dom.js";
 import { EventLog } from "./eventlog.js";
 import { locate, toDocument } from "./program.js";
 
-const FINAL = ["succeeded", "failed", "stopped"];
 const ROBOTS = { ur5: "UR5", panda: "Franka Panda", xarm7: "xArm7" }; // the profiles taskbench ships
 const PLATES = [260, 10800, 18200, 25584, 54600]; // plate stiffness [N/m] of the reference experiments
 
 export class RunPanel {
-  constructor({ editor, library, tree, features, onRunStarted, onMessage }) {
+  constructor({ editor, library, tree, onRunStarted, onMessage }) {
     this.editor = editor;
     this.library = library;
     this.tree = tree;
-    this.features = features;
     this.onRunStarted = onRunStarted;
     this.message = onMessage;
     this.run = null; // the run record being followed
@@ -26,21 +24,13 @@ export class RunPanel {
     $("estop").addEventListener("click", () => this.estop());
     $("estop-reset").addEventListener("click", () => this.estopReset());
     $("check").addEventListener("click", () => this.check());
-    if (!features.estop) for (const id of ["estop", "estop-reset"]) ($(id).disabled = true), ($(id).title = "The e-stop endpoint is not available on this server");
-    $("check").hidden = !features.validate;
   }
 
   // The cell as GET /cell reports it ({config: {robot, environment, overrides}, robot_name,
   // control_rate_hz}); PUT /cell takes the config back with another robot or plate.
-  async loadCell(status) {
+  async loadCell() {
     const robot = $("cell-robot");
     const plate = $("cell-environment");
-    if (!this.features.cell) {
-      robot.replaceChildren(el("option", { value: status.robot }, status.robot_name));
-      plate.replaceChildren(el("option", {}, "default cell"));
-      for (const s of [robot, plate]) ((s.disabled = true), (s.title = "Set when the server starts (taskbench serve --robot); this server has no /cell"));
-      return;
-    }
     try {
       let current = await cell.get();
       const show = (out) => {
@@ -143,7 +133,7 @@ export class RunPanel {
       this.run = run;
       this.log.fromRecord(run);
       this.render();
-      if (FINAL.includes(run.status)) {
+      if (RUN_FINAL.includes(run.status)) {
         this.tree.setActive(new Set(), null);
         $("active-skill").textContent = "–";
         return;
@@ -154,7 +144,7 @@ export class RunPanel {
     setTimeout(() => this.poll(), 300);
   }
 
-  // A command to the server; its error (409: already ended, 404: no e-stop) in the status line.
+  // A command to the server; its error (409: already ended) in the status line.
   async command(call, done = null, kind = "ok") {
     try {
       await call();
@@ -184,7 +174,7 @@ export class RunPanel {
     badge.dataset.status = status;
     badge.dataset.run = run ? run.id : "";
     $("run-info").textContent = run ? `${run.id} · ${run.program.name || ""}${run.duration != null ? ` · ${run.duration.toFixed(2)} s` : ""}${run.reason ? ` · ${run.reason}` : ""}` : "No run yet";
-    const running = run && !FINAL.includes(run.status);
+    const running = run && !RUN_FINAL.includes(run.status);
     $("run-stop").disabled = !running;
     $("run-start").disabled = Boolean(running);
     document.body.dataset.run = status;

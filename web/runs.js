@@ -6,8 +6,7 @@ import { $, el, fmt } from "./dom.js";
 import { TimePlot } from "./plots.js";
 
 export class RunsPage {
-  constructor(features, message) {
-    this.features = features;
+  constructor(message) {
     this.message = message;
     this.safeguards = new TimePlot($("plot-run-safeguards"), {
       title: "PPC safeguards: error, bound", unit: "N", window: 0,
@@ -18,14 +17,13 @@ export class RunsPage {
       series: [{ name: "a", label: "", color: "#1f6fb2" }, { name: "b", label: "", color: "#c0392b" }, { name: "c", label: "", color: "#2e8b57" }],
     });
     this.safeguards.idle = "no safeguard acted in this run";
-    this.recording.idle = features.recording ? "select a run" : "recordings are not available on this server";
+    this.recording.idle = "select a run";
     $("runs-refresh").addEventListener("click", () => this.load());
   }
 
   async load() {
     try {
       const list = await runs.list();
-      list.sort((a, b) => b.created_at - a.created_at);
       const rows = list.map((r) => el("tr", { "data-run": r.id, tabIndex: 0, onclick: () => this.show(r.id), onkeydown: (e) => e.key === "Enter" && this.show(r.id) },
         el("td", {}, new Date(r.created_at * 1000).toLocaleTimeString()),
         el("td", {}, r.program_name || r.program.name || r.program.kind || ""),
@@ -43,7 +41,7 @@ export class RunsPage {
     for (const tr of $("runs-table").children) tr.classList.toggle("selected", tr.dataset.run === id);
     const run = await runs.get(id);
     const detail = $("run-detail");
-    const quality = this.features.quality ? await runs.quality(id).catch(() => null) : null;
+    const quality = await runs.quality(id).catch(() => null);
     const facts = [
       ["status", run.status], ["reason", run.reason || "–"], ["robot", run.robot],
       ["duration", run.duration != null ? `${run.duration.toFixed(3)} s` : "–"],
@@ -55,13 +53,11 @@ export class RunsPage {
       facts.push(["band compliance", quality.band_compliance != null ? `${fmt(quality.band_compliance * 100, 1)} %` : "no force band"]);
       facts.push(["peak contact force", quality.peak_force ? `${fmt(quality.peak_force.magnitude, 2)} N` : "–"]);
     }
-    const links = this.features.recording
-      ? ["csv", "mcap"].map((ext) => el("button", { type: "button", class: "small", "data-download": ext, onclick: () => this.download(id, ext) }, `Download recording (${ext.toUpperCase()})`))
-      : [el("span", { class: "muted" }, "Recordings (CSV, MCAP) are not available on this server.")];
+    const links = ["csv", "mcap"].map((ext) => el("button", { type: "button", class: "small", "data-download": ext, onclick: () => this.download(id, ext) }, `Download recording (${ext.toUpperCase()})`));
     const parts = [
       el("h3", {}, `${run.program.name || "run"} · ${run.id}`),
       el("dl", { class: "facts" }, ...facts.flatMap(([k, v]) => [el("dt", {}, k), el("dd", {}, v)])),
-      quality ? null : el("p", { class: "muted" }, this.features.quality ? "No quality record for this run." : "Quality records are not available on this server."),
+      quality ? null : el("p", { class: "muted" }, "No quality record for this run."),
       el("div", { class: "downloads" }, ...links),
       el("h4", {}, "Events"),
       el("ol", { class: "event-log compact" }, ...run.events.map((e) => el("li", {}, el("span", { class: "ev-t" }, `${fmt(e.t, 2)} s`), el("span", { class: "ev-text" }, `${e.path.replace(/^program\./, "")}: ${e.event}`)))),
@@ -69,7 +65,7 @@ export class RunsPage {
     detail.replaceChildren(...parts.filter(Boolean));
     const f = run.force_events;
     this.safeguards.set(f.map((e) => e.t), { error: f.map((e) => e.error), bound: f.map((e) => e.bound) });
-    if (this.features.recording) await this.plotRecording(id);
+    await this.plotRecording(id);
   }
 
   async download(id, ext) {

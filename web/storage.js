@@ -7,19 +7,14 @@ import { fromDocument, isComposite, toDocument } from "./program.js";
 import { dump, load } from "./vendor/js-yaml.mjs";
 
 export class Storage {
-  constructor({ editor, library, features, runPanel, message, reloadLibrary }) {
-    Object.assign(this, { editor, library, features, runPanel, message, reloadLibrary });
+  constructor({ editor, library, runPanel, message, reloadLibrary }) {
+    Object.assign(this, { editor, library, runPanel, message, reloadLibrary });
     $("program-save").addEventListener("click", () => this.save());
     $("program-prototype").addEventListener("click", () => this.saveAsPrototype());
     $("program-export").addEventListener("click", () => this.exportYaml());
     $("program-import").addEventListener("change", (e) => this.importYaml(e.target));
     $("program-new").addEventListener("click", () => this.editor.reset(...this.blank()));
     $("program-open").addEventListener("change", (e) => this.open(e.target.value));
-    if (!features.programs) {
-      $("program-save").title = "Saving on the server is not available here; use Export";
-    }
-    $("program-open").hidden = !features.programs;
-    if (!features.prototypes) $("program-prototype").title = "Skill prototypes cannot be stored on this server";
   }
 
   blank() {
@@ -29,7 +24,6 @@ export class Storage {
   }
 
   async refreshList() {
-    if (!this.features.programs) return;
     try {
       const list = await programs.list();
       const option = (p) => el("option", { value: p.name }, p.builtin ? `${p.name} (example)` : p.name);
@@ -61,7 +55,6 @@ export class Storage {
     const name = this.editor.meta.name.trim();
     if (!name) return this.message("Give the program a name before saving", "error");
     const { doc, index } = toDocument(this.editor.root, this.editor.meta, this.library.names());
-    if (!this.features.programs) return this.message("This server cannot store programs; use Export to keep it as a file.", "error");
     try {
       await programs.save(name, doc);
       this.editor.setErrors(new Map());
@@ -77,7 +70,6 @@ export class Storage {
   // The selected node as a new library skill: a skill use becomes a clone with its values,
   // a structure becomes a composite (its nested structures stored first, under derived names).
   async saveAsPrototype() {
-    if (!this.features.prototypes) return this.message("Skill prototypes cannot be stored on this server.", "error");
     const found = this.editor.node(this.editor.selected);
     const name = (prompt("Name of the new skill (lower case, digits, _):", found.node.name || "") || "").trim();
     if (!name) return;

@@ -1,8 +1,8 @@
 // The sweeps view: start a transferability sweep from YAML, follow its cells on the stream's
 // sweep topic, and read the report: one table per variant (robots down, plate stiffness
 // across) with mean and std per row and column, outliers and failed cells marked, and a cell's
-// details on click. The server has no list of sweeps: the view keeps the ones started (or
-// opened by id) in this page.
+// details on click. The list holds the server's sweeps (GET /sweeps, loaded when the tab opens)
+// and those started or opened by id in this page.
 
 import { sweeps } from "./api.js";
 import { $, el, fmt } from "./dom.js";
@@ -32,14 +32,13 @@ max_time: 15.0  # simulated seconds per cell
 `;
 
 export class SweepsView {
-  constructor(features, message) {
+  constructor(message) {
     this.message = message;
     this.sweeps = new Map(); // id -> progress {id, name, state, done, total, last_cell, error}
     this.selected = null;
     this.report = null;
     this.timers = new Map(); // id -> timeout of the fallback poll
     $("sweep-spec").value = EXAMPLE;
-    $("sweep-start").disabled = !features.sweeps;
     $("sweep-start").addEventListener("click", () => this.start());
     $("sweep-open").addEventListener("submit", (e) => {
       e.preventDefault();
@@ -49,6 +48,15 @@ export class SweepsView {
     $("sweep-metric").addEventListener("change", () => this.loadReport());
     this.renderList();
     this.renderReport();
+  }
+
+  // The server's sweeps, also those stored before a restart.
+  async load() {
+    try {
+      for (const p of await sweeps.list()) this.track(p);
+    } catch (err) {
+      this.message(`Sweeps: ${errorText(err)}`, "error");
+    }
   }
 
   async start() {
@@ -142,7 +150,7 @@ export class SweepsView {
     el("div", { class: "sweep-title" }, el("span", {}, p.name), el("span", { class: "status", "data-status": p.state }, p.state)),
     el("progress", { max: String(p.total || 1), value: String(p.done) }),
     el("div", { class: "muted" }, `${p.done} / ${p.total} cells${p.last_cell ? ` · last: ${p.last_cell}` : ""}${p.error ? ` · ${p.error}` : ""}`)));
-    $("sweep-list").replaceChildren(...(rows.length ? rows : [el("li", { class: "muted" }, "No sweep in this page yet.")]));
+    $("sweep-list").replaceChildren(...(rows.length ? rows : [el("li", { class: "muted" }, "No sweep yet.")]));
     const p = this.sweeps.get(this.selected);
     $("sweep-cancel").disabled = !p || FINAL.includes(p.state);
   }

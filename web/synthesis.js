@@ -11,9 +11,8 @@ import { errorText } from "./runpanel.js";
 const FINAL = ["succeeded", "failed", "cancelled"];
 
 export class SynthesisPanel {
-  constructor(features, message) {
+  constructor(message) {
     this.message = message;
-    this.enabled = features.syntheses;
     this.current = null; // the synthesis followed (its dict, `result` once fetched)
     this.identification = null; // the identification a synthesis can start from
     this.step = new CurvePlot($("plot-step"), {
@@ -30,7 +29,6 @@ export class SynthesisPanel {
     $("synth-cancel").addEventListener("click", () => this.cancel());
     $("synth-apply").addEventListener("click", () => this.apply());
     $("synth-apply-name").addEventListener("input", () => this.render());
-    if (!this.enabled) $("synth-start").title = "This server has no /api/v1/syntheses";
     this.render();
   }
 
@@ -121,7 +119,7 @@ export class SynthesisPanel {
     const ident = this.identification;
     $("synth-source-ident").textContent = ident ? `identification ${ident.id} (${ident.state})` : "identification (none yet)";
     const running = Boolean(s && !FINAL.includes(s.state));
-    $("synth-start").disabled = !this.enabled || running || (!fromModel && !ident);
+    $("synth-start").disabled = running || (!fromModel && !ident);
     $("synth-cancel").disabled = !running;
     const progress = $("synth-progress");
     if (running) progress.removeAttribute("value");
