@@ -60,16 +60,6 @@ class ActiveRunReaders:
         program = self._program()
         return program.force_readings() if program is not None else []
 
-    def active_monitors(self) -> list[tuple[str, str, float]]:
-        """(path, event, current value) of the active program's monitors (any thread)."""
-        program = self._program()
-        return program.monitor_values() if program is not None else []
-
-    def active_paths(self) -> list[str]:
-        """Paths of the active program's active skills, root first (any thread)."""
-        program = self._program()
-        return [path for path, _ in program.active_nodes()] if program is not None else []
-
     def active_events(self) -> tuple[str, list[dict[str, Any]], list[dict[str, Any]]] | None:
         """Id of the active run, its program's events so far ({t, path, event}) and its PPC
         safeguard activations, in order (copies; safe from any thread)."""
@@ -79,13 +69,8 @@ class ActiveRunReaders:
         skill = active.skill
         if not isinstance(skill, ProgramExecutor):
             return active.record.id, [], []
-        events = [{"t": e.t, "path": e.path, "event": e.event} for e in list(skill.events)]
+        events = [e.as_dict() for e in list(skill.events)]
         return active.record.id, events, list(skill.force_events)
-
-    def active_solve(self) -> tuple[str, Resolution | None] | None:
-        """Id and last resolution of the active run, read together (safe from any thread)."""
-        active = self._active
-        return None if active is None else (active.record.id, active.resolution)
 
     def active_target(self) -> pin.SE3 | None:
         """Target pose of the active move, if any (a copy; safe from any thread)."""

@@ -15,6 +15,7 @@ import queue
 import time
 import uuid
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -23,6 +24,7 @@ import numpy as np
 from controlcore.errors import RuntimeStateError
 from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import Resolution, TaskSpaceResolver
+from controlcore.itasc.task import Task
 from controlcore.robots.description import load_description
 from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinematics
 from controlcore.robots.profile import RobotProfile, load_profile
@@ -62,6 +64,17 @@ class _Signal:
 class _Stop:
     run_id: str
     reason: str
+
+
+def _non_finite(levels: Sequence[Sequence[Task]]) -> Fault:
+    """The fault of a non-finite joint velocity: the constraint that commanded a NaN or inf
+    rate (which always makes the velocity non-finite), else the solver."""
+    for level in levels:
+        for task in level:
+            if not math.isfinite(float(task.rate.sum())):
+                return Fault(FaultKind.NON_FINITE, f"constraint {task.name} commanded "
+                             f"{task.rate.tolist()}")  # fmt: skip
+    return Fault(FaultKind.NON_FINITE, "the solver produced a non-finite joint velocity")
 
 
 class Runtime(ActiveRunReaders):
@@ -112,7 +125,6 @@ class Runtime(ActiveRunReaders):
             self.kinematics.upper, self.cell_spec.table.top_height,
             list(self.cell.cell_model.joint_names),
         )  # fmt: skip
-        self.safety.check(0.0, self._measurement.q, np.zeros(6), np.zeros(3))  # compiled now
         self._idle_fault: Fault | None = None  # reported once while no run is active
         self._watch: str | None = None  # see watch()
         self.board = Board()  # shared with the hosts of the runs (identification, synthesis)
@@ -284,16 +296,9 @@ class Runtime(ActiveRunReaders):
             )
             self._finish(final, result.reason)
             return None
-        for level in result.levels:
-            for task in level:
-                if not math.isfinite(float(task.rate.sum())):  # a NaN or inf anywhere
-                    self._fault(Fault(FaultKind.NON_FINITE, f"constraint {task.name} "
-                                      f"commanded {task.rate.tolist()}"))  # fmt: skip
-                    return None
         resolution = self.resolver.resolve(result.levels, m.q)
-        if not math.isfinite(float(resolution.qd @ resolution.qd)):
-            self._fault(Fault(FaultKind.NON_FINITE, "the solver produced a non-finite joint "
-                              "velocity"))  # fmt: skip
+        if not math.isfinite(float(resolution.qd @ resolution.qd)):  # a NaN or inf anywhere
+            self._fault(_non_finite(result.levels))
             return None
         active.resolution = resolution
         return resolution
@@ -322,8 +327,9 @@ class Runtime(ActiveRunReaders):
         """End the active run with ``fault`` (or, with none active, report it once), stop the
         robot at once and, for an e-stop, cancel the queued runs."""
         active = self._active
-        if fault.kind is FaultKind.ESTOP:
+        if active is not None or fault.kind is FaultKind.ESTOP:
             self.cell.halt()
+        if fault.kind is FaultKind.ESTOP:
             for start in list(self._pending):
                 self._cancel_pending(_Stop(start.run_id, f"cancelled: {fault}"))
         if active is None:
@@ -338,7 +344,6 @@ class Runtime(ActiveRunReaders):
         self._idle_fault = fault  # a fault that holds on is not reported again when idle
         self.safety.record(self._measurement.t, fault, active.record.id)
         log.warning("run %s faulted: %s", active.record.id, fault)
-        self.cell.halt()
         self._finish(RunStatus.FAULTED, str(fault), fault)
 
     def _refuse(self, record: RunRecord, status: RunStatus, reason: str) -> None:
@@ -363,7 +368,7 @@ class Runtime(ActiveRunReaders):
             fields["orientation_error"] = skill.orientation_error
         events = list(active.record.events)
         if isinstance(skill, ProgramExecutor):
-            events = [{"t": e.t, "path": e.path, "event": e.event} for e in skill.events]
+            events = [e.as_dict() for e in skill.events]
             fields["force_events"] = list(skill.force_events)
         if fault is not None:
             events.append({"t": t, "path": "safety", "event": f"fault:{fault.kind.value}",

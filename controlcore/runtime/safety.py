@@ -170,7 +170,7 @@ class SafetyMonitor:
                     FaultKind.SENSOR_STALE,
                     f"no new sensor report for {self._stale} cycles (last at t={t:.3f} s)",
                 )
-        code, index, value = _violation(
+        code, index, value = violation(
             q, contact, tcp, self._lower, self._upper, self.workspace_min, self.workspace_max,
             self.force_limit, self.torque_limit,
         )  # fmt: skip
@@ -204,7 +204,7 @@ _OK, _NON_FINITE, _FORCE, _TORQUE, _JOINT, _WORKSPACE = range(6)
 
 
 @njit(cache=True)
-def _violation(
+def violation(
     q: Vector, contact: Vector, tcp: Vector, lower: Vector, upper: Vector, w_min: Vector,
     w_max: Vector, force_limit: float, torque_limit: float,
 ) -> tuple[int, int, float]:  # fmt: skip

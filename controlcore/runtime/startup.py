@@ -3,6 +3,8 @@ tick of a run does not wait for them, and zero the F/T sensor."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -11,6 +13,7 @@ from controlcore.itasc.frames import FrameRegistry
 from controlcore.itasc.resolver import TaskSpaceResolver
 from controlcore.itasc.task import Task
 from controlcore.robots.kinematics import SENSOR_FRAME, TCP_FRAME, RobotKinematics
+from controlcore.runtime.safety import violation
 from controlcore.sensing.bias import estimate_bias
 from controlcore.sensing.tool_gravity import ToolGravity
 from controlcore.sim.cell import Measurement, SimCell
@@ -20,10 +23,13 @@ def warm_up(
     kin: RobotKinematics, home: NDArray[np.float64], frames: FrameRegistry,
     resolver: TaskSpaceResolver, tool_gravity: ToolGravity,
 ) -> None:  # fmt: skip
-    """Run the solver, feature and tool-weight kernels once, at ``home``."""
+    """Run the solver, feature, tool-weight and safety kernels once, at ``home``."""
     kin.update(home)
     PoseFeature(TCP_FRAME, frames.resolve("world", TCP_FRAME)).jacobian(kin)
-    tool_gravity.contact(np.zeros(6), np.eye(3))
+    contact = tool_gravity.contact(np.zeros(6), np.eye(3))
+    unbounded, box = np.full_like(home, np.inf), np.full(3, np.inf)
+    violation(home, contact, kin.placement(TCP_FRAME)[0], -unbounded, unbounded, -box, box,
+              math.inf, math.inf)  # fmt: skip
     jac = kin.jacobian(TCP_FRAME)
     for rows in (jac, np.array(jac)):  # read-only (shared) and private Jacobians
         task = Task.unweighted("warm-up", rows, np.zeros(6))

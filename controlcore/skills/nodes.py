@@ -25,6 +25,9 @@ class Event:
     path: str  # the node whose monitor fired (or that completed)
     event: str
 
+    def as_dict(self) -> dict[str, float | str]:
+        return {"t": self.t, "path": self.path, "event": self.event}
+
 
 class _Tick:
     """What one tick gathers while walking the tree."""
