@@ -75,10 +75,10 @@ class ConvergenceMonitor:
         if n == 0:
             windowed = float("inf")
         else:
-            errors = np.roll(self._ring, -self._count)[-n:] if n == self.window else self._ring[:n]
+            errors = np.roll(self._ring, -self._count)[-n:] if self.full else self._ring[:n]
             w = self.weights[-n:]
             windowed = float(np.dot(w / w.sum(), errors))
-        if informative and n == self.window and windowed < self.best_error:
+        if informative and self.full and windowed < self.best_error:
             self.best_error = windowed
             self.best = self.ekf.model()
             self.ekf.remember_good()

@@ -236,16 +236,17 @@ class IdentificationJob:
 
     def _read(self, c: Convergence, t: float) -> Reading:
         vs, ts = self.spec.speed_scale, self.spec.time_scale
-        simulation = self._simulation_error() * vs
+        model = self.ekf.model()
+        simulation = self._simulation_error(model) * vs
         if c.informative and self.monitor.full and math.isfinite(simulation):
             self._signal = simulation
             if self._best is None or simulation < self._best[0]:
-                self._best = (simulation, self.ekf.model())
+                self._best = (simulation, model)
         best_error = self._best[0] if self._best else math.inf
         reading = Reading(
             t, self._samples, c.error * vs, simulation, self._signal, best_error, c.trace,
             c.frobenius,
-            c.informative, tuple(p / ts for p in self.ekf.model().poles),
+            c.informative, tuple(p / ts for p in model.poles),
         )  # fmt: skip
         self._history.append(reading)
         self._latest = reading
@@ -261,15 +262,14 @@ class IdentificationJob:
             None if self._best is None else scale_model(self._best[1], 1.0 / self.spec.time_scale)
         )
 
-    def _simulation_error(self) -> float:
-        """The current model run from rest over the last stored inputs: the last window is
-        scored, after a warm-up of five of the model's slowest time constants (at most a
+    def _simulation_error(self, model: ModalModel) -> float:
+        """The current ``model`` run from rest over the last stored inputs: the last window
+        is scored, after a warm-up of five of the model's slowest time constants (at most a
         window) that lets its initial transient pass (filter units)."""
         size = len(self._io)
         half = size // 2
         if self._io_count < size:
             return math.inf
-        model = self.ekf.model()
         period = self.period / self.spec.time_scale
         slowest = min(abs(p.real) for p in model.poles)
         warmup = half if slowest <= 0.0 else min(half, math.ceil(5.0 / slowest / period))

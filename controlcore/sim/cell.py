@@ -99,7 +99,7 @@ class SimCell:
         self._q_ref = np.zeros(self.nq)
         self._dropout = 0  # cycles the feedback stays frozen (fault injection)
         self._speed_scaling = 1.0
-        self._last: Measurement | None = None
+        self._last: Measurement  # the last report, set by reset()
         self.reset(np.asarray(profile.home, dtype=float))
 
     @property
@@ -138,7 +138,7 @@ class SimCell:
             self.data.ctrl[:] = q_ref
         mujoco.mj_step(self.model, self.data, nstep=self.substeps)
         fresh = self._feedback.push(self._sample())
-        if self._dropout > 0 and self._last is not None:
+        if self._dropout > 0:
             self._dropout -= 1
             return self._last  # the robot repeats its last report
         self._last = fresh

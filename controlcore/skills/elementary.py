@@ -139,20 +139,20 @@ def build(
         return ElementarySkill(Constraint(name, pose, ProportionalController(values["gain"])))
     frame = frames.resolve(frame_name, tool)
     feature: Feature
-    axis: Axis = values.get("axis", Axis(("z", 1.0)))
-    if kind == "excite":
-        feature = LinearVelocityFeature(tool, frame, ("v" + axis[0],))
+    if kind in ("move", "move_rotational", "excite"):  # a velocity along or about an axis
+        axis: Axis = values["axis"]
+        feature_cls = AngularVelocityFeature if kind == "move_rotational" else LinearVelocityFeature
+        prefix = "w" if kind == "move_rotational" else "v"
+        feature = feature_cls(tool, frame, (prefix + axis[0][-1],))
+        if kind != "excite":
+            reference = axis[1] * values["speed"]
+            return ElementarySkill(Constraint(name, feature, FeedforwardController(), reference))
         schedule = StepSchedule(values["speed"], values["min_hold"], values["max_hold"],
                                 int(values["seed"]))  # fmt: skip
         constraint = Constraint(name, feature, FeedforwardController(), 0.0)
         return ElementarySkill(constraint, schedule=lambda t: axis[1] * schedule(t))
-    if kind in ("move", "move_rotational"):
-        feature_cls = LinearVelocityFeature if kind == "move" else AngularVelocityFeature
-        prefix = "v" if kind == "move" else "w"
-        feature = feature_cls(tool, frame, (prefix + axis[0][-1],))
-        reference = axis[1] * values["speed"]
-        return ElementarySkill(Constraint(name, feature, FeedforwardController(), reference))
     if kind in ("push", "push_rotational"):
+        axis = values["axis"]
         if kind == "push":
             feature = ForceFeature(tool, frame, ("f" + axis[0],))
             target = values["force"]
