@@ -50,11 +50,6 @@ class ActiveRunReaders:
             return None
         return active.skill
 
-    def active_bands(self) -> list[tuple[str, dict[str, float | int]]]:
-        """(path, PPC band state) of the active program's force constraints (any thread)."""
-        program = self._program()
-        return program.bands() if program is not None else []
-
     def active_forces(self) -> list[ForceReading]:
         """Force readings of the active program's push skills at the last tick (any thread)."""
         program = self._program()
