@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import json
 import time
 from pathlib import Path
 
 import pytest
 
 from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
-from controlcore.sweep import JsonDirectoryStore
+from controlcore.sweep import JsonDirectoryStore, SweepResult, SweepSpec
 from server.sweeps import SweepService, SweepState, SweepStatus, spec_error_detail
 from tests.sweep_specs import short_press
 
@@ -71,3 +72,23 @@ def test_a_stored_sweep_is_known_after_a_restart(tmp_path: Path) -> None:
             again.cancel(sweep_id)
     finally:
         again.close()
+
+
+def test_a_stored_sweep_loads_after_its_program_stopped_planning(tmp_path: Path) -> None:
+    """A stored spec is read back as it ran: the library may have changed since."""
+    spec = short_press()
+    stored = SweepResult("old", spec, (), False, "local", 1, 0.0).to_dict()
+    broken = {"name": "press_on_plate", "overrides": {"press_and_hold": {"seconds": -1.0}}}
+    with pytest.raises(SweepSpecError, match="below the minimum"):
+        SweepSpec.from_dict({**stored["spec"], "program": broken})
+    stored["spec"]["program"] = broken
+    (tmp_path / "old.json").write_text(json.dumps(stored))
+    service = SweepService(JsonDirectoryStore(tmp_path), workers=1)
+    try:
+        status = service.progress("old")
+        assert (status.name, status.state, status.total) == ("short press", SweepState.FINISHED, 0)
+        assert [s.id for s in service.sweeps()] == ["old"]
+        result = service.result("old")
+        assert result is not None and result.spec.program.overrides == broken["overrides"]
+    finally:
+        service.close()

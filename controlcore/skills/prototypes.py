@@ -109,6 +109,7 @@ class ResolvedSkill(_Model):
 
 
 LIBRARY_DIR = Path(__file__).resolve().parents[2] / "skill_library" / "skills"
+PROGRAMS_DIR = LIBRARY_DIR.parent / "programs"  # the built-in program documents
 
 
 class SkillLibrary:

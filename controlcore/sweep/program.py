@@ -21,19 +21,17 @@ from controlcore.itasc.frames import FrameRegistry
 from controlcore.sim.scene import CellSpec, cell_frames
 from controlcore.skills.document import ProgramDocument
 from controlcore.skills.plan import plan_program
-from controlcore.skills.prototypes import SkillLibrary, SkillPrototype, SkillRef
-
-PROGRAM_DIR = Path(__file__).resolve().parents[2] / "skill_library" / "programs"
+from controlcore.skills.prototypes import PROGRAMS_DIR, SkillLibrary, SkillPrototype, SkillRef
 
 Overrides = Mapping[str, Mapping[str, Any]]  # skill name -> parameter -> value
 
 
-def program_names(directory: Path = PROGRAM_DIR) -> list[str]:
+def program_names(directory: Path = PROGRAMS_DIR) -> list[str]:
     """Names (file stems) of the program documents in ``directory``."""
     return sorted(p.stem for p in directory.glob("*.yaml"))
 
 
-def load_program(name: str, field: str, directory: Path = PROGRAM_DIR) -> ProgramDocument:
+def load_program(name: str, field: str, directory: Path = PROGRAMS_DIR) -> ProgramDocument:
     """The program document ``name``.yaml of ``directory``; SweepSpecError at ``field`` if
     there is none or it is not a skill program."""
     path = directory / f"{name}.yaml"

@@ -57,7 +57,7 @@ class SweepResult:
     def from_dict(data: dict[str, Any]) -> SweepResult:
         return SweepResult(
             id=data["id"],
-            spec=SweepSpec.from_dict(data["spec"]),
+            spec=SweepSpec.from_dict(data["spec"], stored=True),
             cells=tuple(CellResult.from_dict(c) for c in data["cells"]),
             cancelled=data["cancelled"],
             backend=data["backend"],
@@ -70,7 +70,8 @@ def plan_cells(spec: SweepSpec) -> list[CellParams]:
     """Every cell of the grid, in the order variant, robot, stiffness, latency, noise,
     repetition; repetition r has the seed ``spec.seed + r``."""
     g = spec.grid
-    programs = {v: spec.program_for(v) for v in g.variants}
+    base = spec.base_program()
+    programs = {v: spec.program_for(v, base) for v in g.variants}
     axes = itertools.product(
         g.variants, g.robots, g.stiffness, g.latency_cycles, g.noise_force,
         range(spec.repetitions),

@@ -31,7 +31,15 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidationInfo,
+    model_validator,
+)
 
 from controlcore.errors import SweepSpecError
 from controlcore.robots.profile import available_profiles
@@ -138,22 +146,26 @@ class SweepSpec(_Model):
     )
 
     @model_validator(mode="after")
-    def _programs_check(self) -> SweepSpec:
+    def _programs_check(self, info: ValidationInfo) -> SweepSpec:
         if self.grid.size * self.repetitions > MAX_CELLS:
             raise SweepSpecError(
                 "grid", f"{self.grid.size * self.repetitions} cells; at most {MAX_CELLS}"
             )
+        if info.context is not None and info.context.get("stored"):
+            return self  # checked when it was started; the library may have changed since
         source = self.program
         field = "program.name" if source.document is None else "program.document"
         field = "program.overrides" if source.overrides else field
+        base = self.base_program()
         base_error: SweepSpecError | None = None
         try:  # the program alone may lack values that every variant gives
-            check_program(self.base_program(), self.cell, field)
+            check_program(base, self.cell, field)
         except SweepSpecError as exc:
             base_error = exc
         for variant in self.grid.variants:
             try:
-                check_program(self.program_for(variant), self.cell, f"grid.variants.{variant}")
+                check_program(self.program_for(variant, base), self.cell,
+                              f"grid.variants.{variant}")  # fmt: skip
             except SweepSpecError:
                 if base_error is not None:  # the program's fault, not the variant's
                     raise base_error from None
@@ -161,28 +173,31 @@ class SweepSpec(_Model):
         return self
 
     def base_program(self) -> ProgramDocument:
-        """The program with the sweep-wide overrides."""
+        """The program with the sweep-wide overrides (read from the library on each call)."""
         source = self.program
         doc = source.document or load_program(source.name or "", "program.name")
         return with_overrides(doc, source.overrides, "program.overrides")
 
-    def program_for(self, variant: str) -> ProgramDocument:
-        """The program a cell of ``variant`` runs."""
+    def program_for(self, variant: str, base: ProgramDocument | None = None) -> ProgramDocument:
+        """The program a cell of ``variant`` runs; ``base``: :meth:`base_program`, if the
+        caller has it already."""
         field = f"grid.variants.{variant}"
         if variant not in self.grid.variants:
             raise SweepSpecError(field, f"no such variant; known: {', '.join(self.grid.variants)}")
-        return with_overrides(self.base_program(), self.grid.variants[variant], field)
+        doc = self.base_program() if base is None else base
+        return with_overrides(doc, self.grid.variants[variant], field)
 
     @property
     def cell_count(self) -> int:
         return self.grid.size * self.repetitions
 
     @staticmethod
-    def from_dict(data: Any) -> SweepSpec:
+    def from_dict(data: Any, *, stored: bool = False) -> SweepSpec:
         """Validate ``data``; SweepSpecError naming the first invalid field (all in the
-        message)."""
+        message). stored: a spec read back with its result, not planned against today's
+        library again (a program may have changed or gone since it ran)."""
         try:
-            return SweepSpec.model_validate(data)
+            return SweepSpec.model_validate(data, context={"stored": stored})
         except ValidationError as exc:
             errors = exc.errors()
             fields = [".".join(map(str, e["loc"])) or "spec" for e in errors]

@@ -18,13 +18,12 @@ from pydantic import TypeAdapter, ValidationError
 from controlcore.errors import ConfigurationError, ProgramError, UnknownNameError
 from controlcore.skills.document import ProgramDocument
 from controlcore.skills.program import MoveToProgram, Program
-from controlcore.skills.prototypes import SkillLibrary
+from controlcore.skills.prototypes import PROGRAMS_DIR, SkillLibrary
 from server.catalog.errors import ReadOnlyError
 from server.catalog.parameters import with_parameters
 from server.catalog.references import program_uses
 from server.store.documents import DuplicateError, NamedDocuments, StoredDocument
 
-PROGRAMS_DIR = Path(__file__).resolve().parents[2] / "skill_library" / "programs"
 PROGRAM = TypeAdapter[MoveToProgram | ProgramDocument](Program)
 
 
