@@ -30,6 +30,7 @@ from controlcore.identification.modal import ModalModel
 from controlcore.robots import available_profiles
 from controlcore.runtime import RunStatus, Runtime
 from controlcore.skills.document import ProgramDocument
+from controlcore.synthesis.simulation import StepResponse
 from controlcore.synthesis.synthesize import synthesize
 
 STEP, U_MAX, A_MAX = 0.3, 0.2, 2.0
@@ -47,8 +48,7 @@ EXCITE = {"name": "excite_z", "kind": "concurrency", "children": [
 def mean_lag(model: ModalModel) -> float:
     """First moment of the velocity impulse response over its static gain [s]."""
     a, b, c = model.matrices()
-    gain = float(-c @ np.linalg.solve(a, b)) + model.d
-    return float(c @ np.linalg.solve(a, np.linalg.solve(a, b))) / gain
+    return float(c @ np.linalg.solve(a, np.linalg.solve(a, b))) / model.dc_gain()
 
 
 def move(position: list[float], controller: str) -> ProgramDocument:
@@ -65,13 +65,12 @@ def step_response(runtime: Runtime, controller: str) -> dict[str, float]:
     count = runtime.telemetry.count
     record = runtime.run_until_finished(runtime.submit(move(HIGH, controller)).id, 30.0)
     rows, _ = runtime.telemetry.since(count)
-    t = rows["t"] - rows["t"][0]
-    z = rows["tcp_position"][:, 2]
-    error = z - HIGH[2]
-    outside = np.flatnonzero(np.abs(error) > 0.02 * STEP)
-    settle = float(t[outside[-1] + 1]) if outside.size and outside[-1] + 1 < t.size else math.nan
-    return {"settle_s": settle if record.status is RunStatus.SUCCEEDED else math.nan,
-            "overshoot_pct": max(0.0, float(error.max())) / STEP * 100.0}  # fmt: skip
+    response = StepResponse(rows["t"] - rows["t"][0], rows["tcp_position"][:, 2],
+                            rows["twist_cmd"][:, 2], HIGH[2], LOW[2])  # fmt: skip
+    settle = response.settle_time()  # infinity if it never settles: no value (nan) here
+    settled = record.status is RunStatus.SUCCEEDED and math.isfinite(settle)
+    return {"settle_s": settle if settled else math.nan,
+            "overshoot_pct": response.overshoot() * 100.0}  # fmt: skip
 
 
 def robot_row(robot: str) -> dict[str, Any]:
@@ -85,7 +84,7 @@ def robot_row(robot: str) -> dict[str, Any]:
             runtime.step()
         job.poll(runtime)
     identified = runtime.run(run_id)
-    model = job.best() or job.model()
+    model = job.result_model()
     started = time.perf_counter()
     result = synthesize(model, U_MAX, X0, RHO, THETA_MAX, runtime.profile.control_rate_hz)
     synthesis_s = time.perf_counter() - started

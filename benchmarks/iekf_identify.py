@@ -98,7 +98,7 @@ def robot_case(robot: str) -> dict[str, Any]:
         elif math.isnan(slowed_at):
             if t > converged_at + 10.0:  # settle a little, then slow the robot down
                 final_error = reading.signal
-                identified = job.best() or job.model()
+                identified = job.result_model()
                 runtime.cell.speed_scaling = 0.5
                 slowed_at = t
         else:

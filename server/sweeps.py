@@ -2,8 +2,8 @@
 own, so a request only starts, watches, cancels or reads a sweep.
 
 Meant to be built in the app's lifespan and mounted later as ``POST /api/v1/sweeps``
-(``start``; the body through ``SweepSpec.from_dict``, a ``SweepSpecError`` answered 422 with
-:func:`spec_error_detail`), ``GET /api/v1/sweeps/{id}`` (``progress``),
+(``start``; the body through ``SweepSpec.from_dict``, a ``SweepSpecError`` answered 422
+naming the field), ``GET /api/v1/sweeps/{id}`` (``progress``),
 ``POST /api/v1/sweeps/{id}/cancel`` and ``GET /api/v1/sweeps/{id}/report`` (``result``
 through ``build_report``).
 """
@@ -19,18 +19,11 @@ import uuid
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
+from controlcore.errors import RuntimeStateError
 from controlcore.sweep import Backend, SweepProgress, SweepResult, SweepSpec, SweepStore, run_sweep
 from controlcore.sweep.backends import LocalBackend
 
 log = logging.getLogger(__name__)
-
-
-def spec_error_detail(exc: SweepSpecError) -> list[dict[str, object]]:
-    """The 422 ``detail`` of an invalid sweep spec sent as a request body, in the shape of the
-    API's other validation errors (``loc`` starts with ``body``; indices are numbers)."""
-    loc: list[object] = ["body", *(int(p) if p.isdigit() else p for p in exc.field.split("."))]
-    return [{"loc": loc, "msg": exc.reason, "type": "value_error"}]
 
 
 class SweepState(enum.StrEnum):
@@ -111,11 +104,7 @@ class SweepService:
         return out
 
     def _stored(self, sweep_id: str) -> SweepStatus:
-        if sweep_id not in self.store.ids():
-            with self._lock:
-                known = list(self._status)[-20:]
-            raise UnknownNameError("sweep", sweep_id, known)
-        result = self.store.load(sweep_id)
+        result = self.store.load(sweep_id)  # UnknownNameError for an id it does not hold
         done = sum(c.status.value != "cancelled" for c in result.cells)
         state = SweepState.CANCELLED if result.cancelled else SweepState.FINISHED
         status = SweepStatus(sweep_id, result.spec.name, state, done, len(result.cells))

@@ -25,8 +25,6 @@ from controlcore.identification.job import IdentificationJob, IdentificationSpec
 from controlcore.identification.kernel import warm_up
 from controlcore.identification.modal import ModalModel
 from controlcore.runtime.tuning import TuningHost
-from controlcore.synthesis.arf_matrices import DiscreteArf
-from controlcore.synthesis.plant import plant_from_modal
 from controlcore.synthesis.result import SynthesisResult
 from controlcore.synthesis.service import JobStatus, SynthesisRequest, SynthesisService
 from controlcore.synthesis.simulation import simulate_step
@@ -129,7 +127,7 @@ class TuningService:
                 job, state = ident.job, ident.job.state().as_dict()
                 about = {"identification": ident.id, "model_name": job.spec.model,
                          "error": state["signal"], "samples": state["samples"]}  # fmt: skip
-                self.models.put(ident.robot, job.spec.axis, model_dict(job.best() or job.model()),
+                self.models.put(ident.robot, job.spec.axis, model_dict(job.result_model()),
                                 about)  # fmt: skip
             if self._host is not None:
                 self._host.jobs.pop(ident.job.spec.model, None)
@@ -156,11 +154,11 @@ class TuningService:
         self, source: str, model: ModalModel, u_max: float, x0_box: tuple[float, ...],
         rho: float, theta_max: float,
     ) -> Synthesis:  # fmt: skip
-        runtime = self._runtime()
-        plant = plant_from_modal(model)
-        rate = runtime.profile.control_rate_hz
-        request = SynthesisRequest(plant, u_max, x0_box, rho, theta_max, rate,
-                                   time_limit=self.time_limit)  # fmt: skip
+        """SynthesisInputError at ``x0_box`` if it covers fewer states than the plant has
+        (a longer box is cut to the plant's states)."""
+        rate = self._runtime().profile.control_rate_hz
+        request = SynthesisRequest.for_model(model, u_max, x0_box, rho, theta_max, rate,
+                                             self.time_limit)  # fmt: skip
         job_id = self.synthesis.submit(request)
         synthesis = Synthesis(uuid.uuid4().hex[:12], job_id, source, model)
         with self._lock:
@@ -263,14 +261,13 @@ def synthesis_dict(
     return out
 
 
-def predicted_step(result: SynthesisResult, distance: float | None = None) -> dict[str, Any]:
-    """The certified controller on its design model: a step of ``distance`` (the X0 box's
-    position by default) at the control rate, saturated."""
-    target = distance if distance is not None else result.x0_box[0]
-    discrete: DiscreteArf = result.discrete
+def predicted_step(result: SynthesisResult) -> dict[str, Any]:
+    """The certified controller on its design model: a step of the X0 box's position at the
+    control rate, saturated."""
+    target = result.x0_box[0]
     controller = ArfController(result)
     duration = max(1.0, 3.0 * target / result.u_max)
-    response = simulate_step(result.plant, controller, target, duration, discrete.period)
+    response = simulate_step(result.plant, controller, target, duration, result.discrete.period)
     every = max(1, len(response.position) // 400)
     settle = response.settle_time()
     return {"t": response.times[::every].tolist(), "position": response.position[::every].tolist(),

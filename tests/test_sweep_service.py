@@ -10,7 +10,8 @@ import pytest
 
 from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
 from controlcore.sweep import JsonDirectoryStore, SweepResult, SweepSpec
-from server.sweeps import SweepService, SweepState, SweepStatus, spec_error_detail
+from server.routes.problems import field_detail
+from server.sweeps import SweepService, SweepState, SweepStatus
 from tests.sweep_specs import short_press
 
 
@@ -48,7 +49,7 @@ def test_a_sweep_runs_in_the_background_and_its_result_is_stored(tmp_path: Path)
 def test_an_invalid_spec_becomes_the_apis_validation_detail() -> None:
     with pytest.raises(SweepSpecError) as caught:
         short_press(grid={"stiffness": [260.0, 0.0]})
-    (detail,) = spec_error_detail(caught.value)
+    (detail,) = field_detail(caught.value.field, caught.value.reason)
     assert detail["loc"] == ["body", "grid", "stiffness", 1]
     assert "greater than 0" in str(detail["msg"])
 

@@ -261,6 +261,10 @@ class IdentificationJob:
             None if self._best is None else scale_model(self._best[1], 1.0 / self.spec.time_scale)
         )
 
+    def result_model(self) -> ModalModel:
+        """The model to use: the best so far, else the current one (physical units)."""
+        return self.best() or self.model()
+
     def _simulation_error(self) -> float:
         """The current model run from rest over the last stored inputs: the last window is
         scored, after a warm-up of five of the model's slowest time constants (at most a

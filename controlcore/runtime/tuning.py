@@ -16,10 +16,10 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
+from controlcore.errors import SynthesisInputError
 from controlcore.identification.job import IdentificationJob
 from controlcore.runtime.access import RuntimeAccess
 from controlcore.skills.board import ControllerRequest
-from controlcore.synthesis.plant import plant_from_modal
 from controlcore.synthesis.service import SynthesisRequest, SynthesisService
 
 log = logging.getLogger(__name__)
@@ -78,15 +78,13 @@ class TuningHost:
         job = self.jobs.get(request.model)
         if job is None:
             return self._fail(tuning, f"no identification of model {request.model!r} runs")
-        model = job.best() or job.model()
-        plant = plant_from_modal(model)
-        if plant.order > len(request.x0):
-            return self._fail(tuning, f"the model has order {model.order}; the initial-state "
-                              f"box covers {len(request.x0) - 1} velocity states")  # fmt: skip
-        synthesis = SynthesisRequest(
-            plant, request.u_max, request.x0[: plant.order], request.rho, request.theta_max,
-            self.runtime.profile.control_rate_hz, time_limit=self.time_limit,
-        )  # fmt: skip
+        try:
+            synthesis = SynthesisRequest.for_model(
+                job.result_model(), request.u_max, request.x0, request.rho, request.theta_max,
+                self.runtime.profile.control_rate_hz, self.time_limit,
+            )  # fmt: skip
+        except SynthesisInputError as exc:
+            return self._fail(tuning, str(exc))
         tuning.job_id = self.service.submit(synthesis)
         log.info("synthesis %s for %s from model %s", tuning.job_id, request.controller,
                  request.model)  # fmt: skip

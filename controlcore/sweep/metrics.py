@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class BandMetrics:
-    settle_time: float | None  # [s] from ``start`` until the error stays inside +-D (the
-    # last sample outside; 0 if none); None: outside at the last sample
+    settle_time: float | None  # [s] from t = 0 (the contact) until the error stays inside
+    # +-D (the last sample outside; 0 if none); None: outside at the last sample
     peak: float  # largest force [N]
     overshoot: float  # peak above the target, 0 if never above [N]
     violations: int  # exits of the band after the force first entered it
@@ -23,14 +23,13 @@ class BandMetrics:
 class BandTracker:
     """Feed ``update(t, force)`` in time order; ``metrics()`` at any time.
 
-    target: the force [N]; band: the steady tolerance D [N] (inside: |force - target| <= D);
-    start: the time settling is measured from (the contact) [s].
+    target: the force [N]; band: the steady tolerance D [N] (inside: |force - target| <= D).
+    Times count from the moment settling is measured from (the contact) [s].
     """
 
-    def __init__(self, target: float, band: float, start: float = 0.0) -> None:
+    def __init__(self, target: float, band: float) -> None:
         self.target = target
         self.band = band
-        self.start = start
         self.t0: float | None = None
         self.t_last = 0.0
         self.last_outside: float | None = None  # time of the last sample outside [s]
@@ -65,7 +64,7 @@ class BandTracker:
     def metrics(self) -> BandMetrics:
         settle: float | None = None
         if self.t0 is not None and not self.outside:
-            settle = 0.0 if self.last_outside is None else self.last_outside - self.start
+            settle = 0.0 if self.last_outside is None else self.last_outside
         peak = self.peak if self.samples else math.nan
         return BandMetrics(
             settle_time=settle,

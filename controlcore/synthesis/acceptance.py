@@ -16,10 +16,9 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import expm
 
 from controlcore.synthesis.arf_matrices import ContinuousArf
-from controlcore.synthesis.plant import PositionPlant
+from controlcore.synthesis.plant import PositionPlant, zoh
 from controlcore.synthesis.region import PoleRegion
 
 Matrix = NDArray[np.float64]
@@ -146,11 +145,7 @@ def check_acceptance(
 
 def sampled_radius(plant: PositionPlant, k: ContinuousArf, period: float) -> float:
     """Spectral radius of the unsaturated loop of the ZOH-sampled plant and controller."""
-    n = plant.order
-    big = np.zeros((n + 1, n + 1))
-    big[:n, :n], big[:n, n:] = plant.A, plant.B
-    top = expm(big * period)[:n]
-    a_d, b_d = top[:, :n], top[:, n:]
+    a_d, b_d = zoh(plant.A, plant.B, period)
     kd = k.discretize(period)
     c_y = plant.C
     a_cl = np.block(

@@ -12,9 +12,8 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import expm
 
-from controlcore.synthesis.plant import PositionPlant
+from controlcore.synthesis.plant import PositionPlant, zoh
 
 Matrix = NDArray[np.float64]
 
@@ -60,12 +59,8 @@ class ContinuousArf:
     def discretize(self, period: float) -> DiscreteArf:
         """Zero-order-hold discretization at ``period`` [s]: the top block row of
         ``expm([[A_K, B_K, E_K], [0, 0, 0]] T)``."""
-        n = self.A_K.shape[0]
-        big = np.zeros((n + 2, n + 2))
-        big[:n, :n], big[:n, n : n + 1], big[:n, n + 1 :] = self.A_K, self.B_K, self.E_K
-        top = expm(big * period)[:n]
-        return DiscreteArf(top[:, :n], top[:, n : n + 1], top[:, n + 1 :], self.C_K, self.D_K,
-                           self.N_K, period)  # fmt: skip
+        phi, gam = zoh(self.A_K, np.hstack([self.B_K, self.E_K]), period)
+        return DiscreteArf(phi, gam[:, :1], gam[:, 1:], self.C_K, self.D_K, self.N_K, period)
 
     def to_dict(self) -> dict[str, Any]:
         return {**_matrices(self, _CONTINUOUS), "N_K": self.N_K}

@@ -148,7 +148,7 @@ def bisect_decay(
                 break
     else:  # halve down to the first feasible delta
         while True:
-            hi, lo = hi, hi / 2.0
+            lo = hi / 2.0
             if lo < min_delta:
                 return outcome("no feasible delta")
             if out_of_time():

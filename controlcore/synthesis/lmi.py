@@ -99,13 +99,12 @@ def build_arf_problem(
     plant: PositionPlant,
     region: PoleRegion,
     *,
-    box: Matrix | None = None,
-    u_max: float = 1.0,
+    box: Matrix,
     margin: float = 1e-6,
 ) -> ArfProblem:
-    """Build (not solve) the LMIs (a)-(h) for ``plant`` in design coordinates; ``box``: the
-    half-widths (n,) of the initial-state box in these coordinates (default: the unit box),
-    constraint (f) holds at its vertices; ``u_max``: the input bound."""
+    """Build (not solve) the LMIs (a)-(h) for ``plant`` in design coordinates (the input
+    bound is 1 there); ``box``: the half-widths (n,) of the initial-state box in these
+    coordinates, constraint (f) holds at its vertices."""
     n, nu = plant.order, plant.B.shape[1]
     ny = plant.C.shape[0]
     v = ArfVariables(
@@ -142,9 +141,9 @@ def build_arf_problem(
     h_rows = cp.hstack([v.Ch, v.Dh @ plant.C])  # (nu, 2n)
     for j in range(nu):
         h_j = h_rows[j : j + 1, :]
-        block = cp.bmat([[xc, h_j.T], [h_j, np.array([[u_max**2]])]])
+        block = cp.bmat([[xc, h_j.T], [h_j, np.array([[1.0]])]])
         families["de"].append(_sym(block) >> 0)
-    half = np.ones(n) if box is None else np.asarray(box, dtype=float)
+    half = np.asarray(box, dtype=float)
     for corner in itertools.product((-1.0, 1.0), repeat=n - 1):  # x0 and -x0 give the same
         x0 = np.array((1.0, *corner)) * half
         families["f"].append(x0 @ v.Y @ x0 <= 1.0)

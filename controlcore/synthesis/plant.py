@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg import expm
 
 from controlcore.errors import SynthesisInputError
 from controlcore.identification.modal import ModalModel
@@ -81,3 +82,13 @@ def plant_from_modal(model: ModalModel) -> PositionPlant:
     """The position plant of an identified modal velocity model."""
     a, b, c = model.matrices()
     return integrate_velocity_model(a, b, c, model.d)
+
+
+def zoh(a: Matrix, b: Matrix, period: float) -> tuple[Matrix, Matrix]:
+    """Zero-order-hold discretization of ``x' = a x + b u`` at ``period`` [s]: ``(a_d, b_d)``,
+    the top block row of ``expm([[a, b], [0, 0]] T)``; b (n, m) -> b_d (n, m)."""
+    n, m = b.shape
+    big = np.zeros((n + m, n + m))
+    big[:n, :n], big[:n, n:] = a, b
+    top = expm(big * period)[:n]
+    return top[:, :n], top[:, n:]

@@ -15,7 +15,6 @@ mapping; only its input and output gains are scaled back.
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, replace
 
@@ -72,10 +71,3 @@ class DesignScaling:
             k, B_K=k.B_K / y, C_K=k.C_K * u, D_K=k.D_K * u / y, E_K=k.E_K / u, C_H=k.C_H * u,
             D_H=k.D_H * u / y, N_K=k.N_K * u / y,
         )  # fmt: skip
-
-    def box_vertices(self) -> Matrix:
-        """The 2^n vertices of X0 in model coordinates, shape (n, 2^n)."""
-        n = self.T.shape[0]
-        signs = np.array(list(itertools.product((-1.0, 1.0), repeat=n))).T
-        out = np.asarray(np.linalg.solve(self.T, signs * self.box[:, None]), dtype=np.float64)
-        return out

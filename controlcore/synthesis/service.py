@@ -17,17 +17,22 @@ import threading
 import time
 import traceback
 import uuid
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-from controlcore.errors import SynthesisCancelledError, SynthesisError, UnknownNameError
+from controlcore.errors import (
+    SynthesisCancelledError,
+    SynthesisError,
+    SynthesisInputError,
+    UnknownNameError,
+)
+from controlcore.identification.modal import ModalModel
 from controlcore.synthesis.bisection import BisectionStep
-from controlcore.synthesis.plant import PositionPlant
+from controlcore.synthesis.plant import PositionPlant, plant_from_modal
 from controlcore.synthesis.result import SynthesisResult
 from controlcore.synthesis.store import ControllerStore
-
-STATES = ("queued", "running", "succeeded", "failed", "cancelled")
 
 
 @dataclass(frozen=True)
@@ -41,11 +46,26 @@ class SynthesisRequest:
     time_limit: float | None = 30.0  # [s], soft inside the worker, hard at + grace
     tolerance: float = 0.1
 
+    @staticmethod
+    def for_model(
+        model: ModalModel, u_max: float, x0_box: Sequence[float], rho: float, theta_max: float,
+        control_rate_hz: float, time_limit: float | None = 30.0,
+    ) -> SynthesisRequest:  # fmt: skip
+        """The request for the position plant of an identified velocity model; ``x0_box`` is
+        cut to the plant's states. SynthesisInputError at ``x0_box`` if it has fewer."""
+        plant = plant_from_modal(model)
+        need = plant.order
+        if need > len(x0_box):
+            raise SynthesisInputError("x0_box", f"the position plant has {need} states: give "
+                                      f"{need} values")  # fmt: skip
+        return SynthesisRequest(plant, u_max, tuple(x0_box[:need]), rho, theta_max,
+                                control_rate_hz, time_limit)  # fmt: skip
+
 
 @dataclass(frozen=True)
 class JobStatus:
     job_id: str
-    state: str  # one of STATES
+    state: str  # queued, running, succeeded, failed or cancelled
     progress: tuple[dict[str, Any], ...] = ()  # the bisection steps so far (BisectionStep fields)
     error: str | None = None
     controller_id: str | None = None  # set when succeeded
@@ -211,8 +231,7 @@ class SynthesisService:
             job.process.join(timeout=5.0)
 
     def _service(self, job: _Job) -> None:
-        if job.process is None:  # not started yet
-            return
+        assert job.process is not None  # a running job was started
         while True:
             try:
                 kind, payload = job.messages.get_nowait()

@@ -7,10 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import expm
 
 from controlcore.controllers.base import Controller
-from controlcore.synthesis.plant import PositionPlant
+from controlcore.synthesis.plant import PositionPlant, zoh
 
 Vector = NDArray[np.float64]
 
@@ -53,12 +52,9 @@ def simulate_step(
 ) -> StepResponse:
     """Run ``controller`` from rest at ``start`` [m] to ``target`` [m] for ``duration`` [s]
     at ``period`` [s]; the command reaches the plant ``input_delay`` ticks later."""
-    n = plant.order
-    big = np.zeros((n + 1, n + 1))
-    big[:n, :n], big[:n, n:] = plant.A, plant.B
-    top = expm(big * period)[:n]
-    a_d, b_d = top[:, :n], top[:, n]
-    x = np.zeros(n)
+    a_d, b_cols = zoh(plant.A, plant.B, period)
+    b_d = b_cols[:, 0]
+    x = np.zeros(plant.order)
     x[0] = start
     controller.reset()
     pending = [0.0] * input_delay

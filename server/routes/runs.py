@@ -14,13 +14,11 @@ from controlcore.skills.document import ProgramDocument
 from controlcore.skills.program import MoveToProgram
 from server.catalog.parameters import blame_parameter
 from server.quality import QualityRecord
-from server.routes.problems import http_error, program_error_detail
+from server.routes.problems import http_error
 from server.schemas import RunCreate, RunOut
 from server.services import Services, get_services
 
 router = APIRouter(prefix="/runs", tags=["runs"])
-
-__all__ = ["program_error_detail", "router"]
 
 EVENT_NAME = r"^[a-z][a-z0-9_]{0,63}$"
 

@@ -4,33 +4,34 @@ server's sweep worker (a process pool beside the control loop); progress, cancel
 from __future__ import annotations
 
 import dataclasses
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from fastapi import APIRouter, Body, Depends, HTTPException, Query, status
 
 from controlcore.errors import RuntimeStateError, SweepSpecError, UnknownNameError
-from controlcore.sweep import SweepSpec, build_report
+from controlcore.sweep import METRICS, SweepSpec, build_report
 from server.routes.problems import http_error
 from server.services import Services, get_services
-from server.sweeps import SweepService, spec_error_detail
+from server.sweeps import SweepService, SweepStatus
 
 router = APIRouter(prefix="/sweeps", tags=["sweeps"])
 
 ServicesDep = Annotated[Services, Depends(get_services)]
-Metric = Literal["settle_time", "cycle_time", "peak_force", "band_violations", "events", "success"]
+if TYPE_CHECKING:
+    Metric = str
+else:  # the report's metrics, so the schema lists them and any other is a 422
+    Metric = Literal[tuple(METRICS)]
 
 
-def sweeps(services: Services) -> SweepService:
-    service: SweepService = services.sweeps
-    return service
+def status_dict(p: SweepStatus) -> dict[str, Any]:
+    return {**dataclasses.asdict(p), "state": p.state.value}
 
 
 def progress(service: SweepService, sweep_id: str) -> dict[str, Any]:
     try:
-        p = service.progress(sweep_id)
+        return status_dict(service.progress(sweep_id))
     except UnknownNameError as exc:
         raise http_error(exc) from exc
-    return {**dataclasses.asdict(p), "state": p.state.value}
 
 
 @router.post("", status_code=status.HTTP_201_CREATED)
@@ -43,26 +44,25 @@ def start_sweep(
     try:
         checked = SweepSpec.from_dict(spec)
     except SweepSpecError as exc:
-        raise HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, spec_error_detail(exc)) from exc
-    service = sweeps(services)
-    return progress(service, service.start(checked))
+        raise http_error(exc) from exc
+    return progress(services.sweeps, services.sweeps.start(checked))
 
 
 @router.get("")
 def list_sweeps(services: ServicesDep) -> list[dict[str, Any]]:
     """The sweeps of this server, also those stored before a restart, oldest first."""
-    return [{**dataclasses.asdict(p), "state": p.state.value} for p in sweeps(services).sweeps()]
+    return [status_dict(p) for p in services.sweeps.sweeps()]
 
 
 @router.get("/{sweep_id}")
 def get_sweep(sweep_id: str, services: ServicesDep) -> dict[str, Any]:
-    return progress(sweeps(services), sweep_id)
+    return progress(services.sweeps, sweep_id)
 
 
 @router.post("/{sweep_id}/cancel", status_code=status.HTTP_202_ACCEPTED)
 def cancel_sweep(sweep_id: str, services: ServicesDep) -> dict[str, Any]:
     """Cells not yet started are cancelled, running ones finish. 409 once it has ended."""
-    service = sweeps(services)
+    service = services.sweeps
     try:
         service.cancel(sweep_id)
     except (UnknownNameError, RuntimeStateError) as exc:
@@ -77,7 +77,7 @@ def sweep_report(
 ) -> dict[str, Any]:  # fmt: skip
     """Tables robot x stiffness per variant with mean / std per row and column and marked
     outliers; 409 while the sweep runs."""
-    service = sweeps(services)
+    service = services.sweeps
     progress(service, sweep_id)  # 404 for an unknown id
     result = service.result(sweep_id)
     if result is None:

@@ -11,25 +11,25 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, Depends, HTTPException, Query, status
+from fastapi import APIRouter, Depends, Query, status
 from pydantic import BaseModel, ConfigDict, Field
 
-from controlcore.errors import ConfigurationError, RuntimeStateError, UnknownNameError
+from controlcore.errors import (
+    ConfigurationError,
+    RuntimeStateError,
+    SynthesisInputError,
+    UnknownNameError,
+)
 from controlcore.identification.job import IdentificationSpec
 from controlcore.identification.modal import ModalModel
-from server.routes.problems import http_error
+from server.routes.problems import field_error, http_error
 from server.services import Services, get_services
-from server.tuning import TuningService, synthesis_dict
+from server.tuning import synthesis_dict
 
 router = APIRouter(tags=["identification and synthesis"])
 
 ServicesDep = Annotated[Services, Depends(get_services)]
 NAME = r"^[a-z][a-z0-9_]{0,63}$"
-
-
-def tuning(services: Services) -> TuningService:
-    service: TuningService = services.tuning
-    return service
 
 
 class IdentificationCreate(BaseModel):
@@ -81,12 +81,6 @@ class Apply(BaseModel):
     name: str = Field(pattern=NAME, description="the name move-to skills use (arf: NAME)")
 
 
-def invalid(loc: list[str | int], msg: str) -> HTTPException:
-    """A 422 in FastAPI's own shape, naming the field."""
-    detail = [{"loc": ["body", *loc], "msg": msg, "type": "value_error"}]
-    return HTTPException(status.HTTP_422_UNPROCESSABLE_CONTENT, detail)
-
-
 @router.post("/identifications", status_code=status.HTTP_201_CREATED)
 def start_identification(body: IdentificationCreate, services: ServicesDep) -> dict[str, Any]:
     """Start identifying; 409 while another identification runs."""
@@ -97,16 +91,16 @@ def start_identification(body: IdentificationCreate, services: ServicesDep) -> d
             speed_scale=body.speed_scale, rho=body.rho, window=body.window,
         )  # fmt: skip
     except ConfigurationError as exc:  # what the field checks above cannot see: no pole at all
-        raise invalid(["pairs"], str(exc)) from exc
+        raise field_error("pairs", str(exc)) from exc
     try:
-        return tuning(services).identify(spec).as_dict()
+        return services.tuning.identify(spec).as_dict()
     except RuntimeStateError as exc:
         raise http_error(exc) from exc
 
 
 @router.get("/identifications")
 def list_identifications(services: ServicesDep) -> list[dict[str, Any]]:
-    return [i.as_dict() for i in tuning(services).identifications()]
+    return [i.as_dict() for i in services.tuning.identifications()]
 
 
 @router.get("/identifications/{ident_id}")
@@ -115,7 +109,7 @@ def get_identification(
     history: Annotated[bool, Query(description="include the readings so far")] = False,
 ) -> dict[str, Any]:  # fmt: skip
     try:
-        return tuning(services).identification(ident_id).as_dict(history)
+        return services.tuning.identification(ident_id).as_dict(history)
     except UnknownNameError as exc:
         raise http_error(exc) from exc
 
@@ -123,7 +117,7 @@ def get_identification(
 @router.post("/identifications/{ident_id}/stop", status_code=status.HTTP_202_ACCEPTED)
 def stop_identification(ident_id: str, services: ServicesDep) -> dict[str, Any]:
     try:
-        return tuning(services).stop_identification(ident_id).as_dict()
+        return services.tuning.stop_identification(ident_id).as_dict()
     except (UnknownNameError, RuntimeStateError) as exc:
         raise http_error(exc) from exc
 
@@ -132,15 +126,15 @@ def stop_identification(ident_id: str, services: ServicesDep) -> dict[str, Any]:
 def start_synthesis(body: SynthesisCreate, services: ServicesDep) -> dict[str, Any]:
     """Synthesize an ARF from an identification's best model (or a given model) in a worker
     process; follow it with GET or on the stream's ``synthesis`` topic."""
-    service = tuning(services)
+    service = services.tuning
     if (body.identification is None) == (body.model is None):
-        raise invalid(["identification"], "give either an identification id or a model")
+        raise field_error("identification", "give either an identification id or a model")
     if body.model is not None:
         m = body.model
         try:
             model = ModalModel(tuple(m.pairs), tuple(m.reals), tuple(m.b), m.d)
         except ValueError as exc:
-            raise invalid(["model", "b"], str(exc)) from exc
+            raise field_error("model.b", str(exc)) from exc
         source = "model"
     else:
         assert body.identification is not None
@@ -148,27 +142,27 @@ def start_synthesis(body: SynthesisCreate, services: ServicesDep) -> dict[str, A
             job = service.identification(body.identification).job
         except UnknownNameError as exc:
             raise http_error(exc) from exc
-        model, source = job.best() or job.model(), body.identification
-    if 1 + model.order > len(body.x0_box):
-        need = 1 + model.order
-        raise invalid(["x0_box"], f"the position plant has {need} states: give {need} values")
+        model, source = job.result_model(), body.identification
     if not all(math.isfinite(v) and v > 0.0 for v in body.x0_box):
-        raise invalid(["x0_box"], "every half width must be a positive number")
-    synthesis = service.synthesize(source, model, body.u_max, tuple(body.x0_box[: 1 + model.order]),
-                                   body.rho, body.theta_max)  # fmt: skip
+        raise field_error("x0_box", "every half width must be a positive number")
+    try:
+        synthesis = service.synthesize(source, model, body.u_max, tuple(body.x0_box), body.rho,
+                                       body.theta_max)  # fmt: skip
+    except SynthesisInputError as exc:  # the box covers fewer states than the plant has
+        raise http_error(exc) from exc
     return synthesis_dict(*service.synthesis_state(synthesis.id))
 
 
 @router.get("/syntheses")
 def list_syntheses(services: ServicesDep) -> list[dict[str, Any]]:
-    return [synthesis_dict(s, st) for s, st in tuning(services).syntheses()]
+    return [synthesis_dict(s, st) for s, st in services.tuning.syntheses()]
 
 
 @router.get("/syntheses/{synthesis_id}")
 def get_synthesis(synthesis_id: str, services: ServicesDep) -> dict[str, Any]:
     """Its state, the bisection steps so far and, once it succeeded, the result with the
     predicted step response on the design model."""
-    service = tuning(services)
+    service = services.tuning
     try:
         synthesis, st = service.synthesis_state(synthesis_id)
     except UnknownNameError as exc:
@@ -179,7 +173,7 @@ def get_synthesis(synthesis_id: str, services: ServicesDep) -> dict[str, Any]:
 
 @router.post("/syntheses/{synthesis_id}/cancel", status_code=status.HTTP_202_ACCEPTED)
 def cancel_synthesis(synthesis_id: str, services: ServicesDep) -> dict[str, Any]:
-    service = tuning(services)
+    service = services.tuning
     try:
         service.cancel(synthesis_id)
         return synthesis_dict(*service.synthesis_state(synthesis_id))
@@ -190,7 +184,7 @@ def cancel_synthesis(synthesis_id: str, services: ServicesDep) -> dict[str, Any]
 @router.post("/syntheses/{synthesis_id}/apply")
 def apply_synthesis(synthesis_id: str, body: Apply, services: ServicesDep) -> dict[str, Any]:
     """Publish the synthesized controller under ``name`` (409 unless it succeeded)."""
-    service = tuning(services)
+    service = services.tuning
     try:
         result = service.apply(synthesis_id, body.name)
         synthesis, st = service.synthesis_state(synthesis_id)
